@@ -40,7 +40,7 @@ def setting():
     model = lumbarfdk.load_model()
     K = Stiffness.preset("coupled")
     eq = get_equilibrium(model)
-    with OpenSimStaticOptimization(model, K) as oracle:  # convergence 1e-7, else 1e-6, 1e-5
+    with OpenSimStaticOptimization(model, K) as oracle:  # control scale 10; convergence 1e-6, else 1e-5, 1e-4
         yield model, K, eq, PaperSolver(eq), oracle
 
 
@@ -57,6 +57,12 @@ def test_static_optimization_equals_opensim(setting, name):
     from lumbarfdk.fdk.equilibrium import Equilibrium
     from lumbarfdk.posture import Posture
 
+    """Activations within 1e-4 of ours. OpenSim's StaticOptimization stops where its IPOPT
+    tolerances (the convergence criterion, absolute in control units; no other setting is
+    exposed) let it: with our controls (activations) it lands 1.9e-4, 1.5e-4, 6.7e-5 away at
+    criterion 1e-7 and fails below. The oracle therefore hands it the same problem in controls
+    ten times ours (``control_scale`` = 10: forces and minimizer unchanged): measured at
+    criterion 1e-6, activations 4.6e-5 (upright), 2.1e-5 (22 deg), 2.1e-5 (45 deg) from ours."""
     model, K, eq, paper, oracle = setting
     posture = Posture.preset(name)
     sol = solve(model, posture, K)
@@ -65,10 +71,10 @@ def test_static_optimization_equals_opensim(setting, name):
     a, f_act, reserve, ok = paper.static_optimization(sol.x, k, p, free)
     ao, f_act_o, reserve_o, ok_o = oracle(sol.x, k, p, free)
     assert ok and ok_o, oracle.last["failed"]
-    assert oracle.last["convergence"] == 1e-7  # OpenSim succeeds at its tightest setting here
+    assert oracle.last["convergence"] == 1e-6  # OpenSim succeeds at the ladder's tightest setting here
 
-    # activations: measured max difference 1.9e-4 (upright), 1.5e-4 (22 deg), 6.7e-5 (45 deg)
-    assert np.abs(a - ao).max() < 5e-4
+    # activations: measured max difference 4.6e-5 (upright), 2.1e-5 (22 deg), 2.1e-5 (45 deg)
+    assert np.abs(a - ao).max() < 1e-4
     assert a.max() > 0.05  # a real load
     # total muscle force: ours a*Fmax*FL(l); OpenSim's own actuator forces (its ForceReporter)
     F = a * np.asarray(model.muscles.active_force(model.muscle_lengths(sol.x, p[0], p[1]))).ravel()

@@ -60,16 +60,35 @@ class OpenSimStaticOptimization:
     ``model``: our :class:`~lumbarfdk.model.lumbar_model.LumbarModel` (passive force off);
     ``stiffness``: the bushings exported into the OpenSim model (every call checks that ``k``
     is this stiffness); ``convergence``: the analysis' ``optimizer_convergence_criterion``, or
-    a sequence tried in order until OpenSim reports success (default ``CONVERGENCE``: 1e-7,
-    then 1e-6, 1e-5; OpenSim's own default is 1e-4); ``max_iterations``:
-    ``optimizer_max_iterations`` (OpenSim's default 100). ``self.last`` is OpenSim's full
-    answer to the last call (``convergence`` used, ``tried``, ``muscle_forces`` from its
-    ForceReporter, its performance line). Use as a context manager, or call :meth:`close`.
+    a sequence tried in order until OpenSim reports success (default ``CONVERGENCE``: 1e-6,
+    then 1e-5, 1e-4; OpenSim's own default is 1e-4); ``max_iterations``:
+    ``optimizer_max_iterations`` (OpenSim's default 100); ``control_scale``: OpenSim solves
+    the same problem in controls this many times ours (default ``CONTROL_SCALE`` = 10; see
+    below). ``self.last`` is OpenSim's full answer to the last call (``convergence`` used,
+    ``tried``, ``muscle_forces`` from its ForceReporter, its performance line, whose
+    objective is ``control_scale**2`` times ours). Use as a context manager, or call
+    :meth:`close`.
+
+    Why the control scale: StaticOptimization gives IPOPT (through SimTK::Optimizer) its
+    convergence criterion as absolute tolerances in control units (``tol``, ``dual_inf_tol``,
+    ``compl_inf_tol``) and fixes every other setting (limited-memory Hessian,
+    ``nlp_scaling_max_gradient`` = 1, SimTK's constraint tolerance). With our controls
+    (activations in [0, 1]) it stops 1.9e-4 (upright), 1.5e-4 (22 deg) and 6.7e-5 (45 deg)
+    from the exact QP optimum at 1e-7 and reports OPTIMIZATION FAILED at 1e-8 (22 deg) or
+    1e-10; its point also leaves up to 2.5e-5 N*m of our equilibrium unbalanced. Writing the
+    same problem in controls ten times larger (muscles' max_isometric_force / 10 with controls
+    in [0, 10], actuator and reserve optimal forces / 10; the forces and the minimizer are
+    unchanged) makes the same tolerances bind ten times tighter on the activations: at 1e-6
+    it succeeds at all three postures within 4.6e-5, 2.1e-5, 2.1e-5 (measured, OpenSim 4.6).
+    Scale 3 at 1e-7: 6.5e-5, 2.3e-5, 2.3e-5; scale 30 at 1e-6: 1.9e-5, 7.1e-6, 7.1e-6 but
+    about twice the time; scale 100 fails.
     """
 
-    CONVERGENCE = (1e-7, 1e-6, 1e-5)
+    CONVERGENCE = (1e-6, 1e-5, 1e-4)
+    CONTROL_SCALE = 10.0
 
-    def __init__(self, model, stiffness, convergence=CONVERGENCE, max_iterations: int = 2000):
+    def __init__(self, model, stiffness, convergence=CONVERGENCE, max_iterations: int = 2000,
+                 control_scale: float | None = None):
         from lumbarfdk.fdk.paper import ACTUATOR_OPTIMAL_FORCE_N, RESERVE_WEIGHT
         from lumbarfdk.opensim_io.export import check_opensim_available, run_osim_build
 
@@ -98,7 +117,8 @@ class OpenSimStaticOptimization:
                      "reserve_coordinates": [names[i] for i in self._r_idx], "lock": [ABDOMEN_COORDINATE],
                      "iap": self._iap_points(), "hands": ["shoulder_r", "shoulder_l"],
                      "convergence": [float(c) for c in np.atleast_1d(convergence)],
-                     "max_iterations": int(max_iterations)}
+                     "max_iterations": int(max_iterations),
+                     "control_scale": float(self.CONTROL_SCALE if control_scale is None else control_scale)}
             (self._dir / "setup.json").write_text(json.dumps(setup))
             self._start()
         except BaseException:

@@ -451,7 +451,8 @@ class StaticOptimizationServer:
     point1, body2, point2: a constant push between the two points, IAP), ``hands`` (body names
     each pushed down with the hand load), ``lock`` (coordinates to lock besides those locked in
     the file), ``convergence`` (the analysis' optimizer_convergence_criterion, or a list tried in order
-    until OpenSim reports success), ``max_iterations`` (optimizer_max_iterations).
+    until OpenSim reports success), ``max_iterations`` (optimizer_max_iterations),
+    ``control_scale`` (sigma, default 1: the problem in controls sigma times ours, see below).
 
     The model is adapted so that OpenSim solves exactly our problem: the coordinate couplers
     are not enforced and ``lock`` is locked (the Abdomen held on L5, as our moment arms);
@@ -460,6 +461,15 @@ class StaticOptimizationServer:
     0..1); every other force (bushings, gravity, IAP, hand loads) is applied as the model
     computes it (``use_model_force_set = true``); the objective is the sum of squared controls
     (activation exponent 2) over muscles and coordinate actuators.
+
+    ``control_scale`` sigma writes the same problem in controls sigma times larger: muscle
+    controls in [0, sigma] with max_isometric_force / sigma, optimal forces of the actuators
+    and reserves / sigma. Forces, minimizer and constraints are unchanged and the objective
+    is sigma^2 times ours; the controls are divided by sigma before they are returned. It
+    exists because OpenSim's IPOPT tolerances (the convergence criterion, absolute, in
+    control units; StaticOptimization exposes no other setting) then bound a sigma times
+    smaller activation error, where a tighter criterion makes OpenSim fail (see
+    lumbarfdk.opensim_io.oracle).
     """
 
     POSE_TIME = 0.02  # the analysed row of the motion (six identical rows 0.01 s apart)
@@ -469,6 +479,7 @@ class StaticOptimizationServer:
         self.workdir = workdir
         self.setup = setup
         m = osim.Model(model_path)
+        self.scale = sigma = float(setup.get("control_scale", 1.0))
         for i in range(m.getConstraintSet().getSize()):
             m.getConstraintSet().get(i).set_isEnforced(False)
         coords = m.getCoordinateSet()
@@ -482,12 +493,12 @@ class StaticOptimizationServer:
             if millard is not None:
                 millard.set_minimum_activation(0.0)  # its default 0.01 would bound the controls
             mus.setMinControl(0.0)
-            mus.setMaxControl(1.0)
+            mus.setMaxControl(sigma)
         self.translation_actuators = []
         for i in range(forces.getSize()):
             act = osim.CoordinateActuator.safeDownCast(forces.get(i))
             if act is not None:
-                act.setOptimalForce(float(setup["translation_actuator_force"]))
+                act.setOptimalForce(float(setup["translation_actuator_force"]) / sigma)
                 act.setMinControl(-math.inf)
                 act.setMaxControl(math.inf)
                 self.translation_actuators.append(act.getName())
@@ -495,7 +506,7 @@ class StaticOptimizationServer:
         for cname in setup.get("reserve_coordinates", []):
             act = osim.CoordinateActuator(cname)
             act.setName(SO_ACTUATOR_PREFIX + cname)
-            act.setOptimalForce(float(setup["reserve_force"]))
+            act.setOptimalForce(float(setup["reserve_force"]) / sigma)
             act.setMinControl(-math.inf)
             act.setMaxControl(math.inf)
             m.addForce(act)
@@ -542,7 +553,7 @@ class StaticOptimizationServer:
         if len(fmax) != len(self.muscles):
             raise ValueError(f"max_isometric_force: {len(fmax)} values for {len(self.muscles)} muscles")
         for name, f in zip(self.muscles, fmax):
-            m.getMuscles().get(name).setMaxIsometricForce(float(f))
+            m.getMuscles().get(name).setMaxIsometricForce(float(f) / self.scale)
         if self.setup.get("iap"):
             self.iap.setExpression(repr(-float(request.get("iap_N", 0.0))))  # negative: pushes apart
         for f in self.hands:
@@ -621,6 +632,7 @@ class StaticOptimizationServer:
         forces = dict(zip(flabels[1:], list(fst.getStateVector(0).getData().getAsVector().to_numpy())))
         violation = [ln for ln in log_lines if "Constraint violation" in ln]
         failed = [ln for ln in log_lines if "OPTIMIZATION FAILED" in ln or "could not find" in ln]
+        controls = {n: v / self.scale for n, v in controls.items()}
         return {"muscles": [controls[n] for n in self.muscles],
                 "translation_actuators": {n: controls[n] for n in self.translation_actuators},
                 "reserves": {n[len(SO_ACTUATOR_PREFIX):]: controls[n] for n in self.reserves},

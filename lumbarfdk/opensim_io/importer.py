@@ -15,10 +15,19 @@ builds as usual. What is understood (anything else is refused, naming the elemen
   ``(0.6429/1.875) * sum(rz)`` (our model's coupling; any other function is refused);
   ``WeldJoint`` s. Joint frames with an offset in the child become a fixed URDF joint
   (``T12-L1_link`` -> ``torso_fixed`` -> torso, as ours).
+* **Completeness**: the model must have what ours is made of: the pelvis tilt ``PinJoint``, the
+  five levels and T12-L1 as six-coordinate ``CustomJoint`` s, and the bodies ``sacrum``,
+  ``torso``, ``shoulder_r``, ``shoulder_l`` (the hand loads' points); a model with fewer is
+  refused naming what is missing (:func:`check_complete`). ``T12-L1_link`` (the thorax frame at
+  the T12-L1 centre, where our IAP acts) is made even when the joint's child frame is the
+  torso's own.
 * **Muscles**: ``Millard2012EquilibriumMuscle`` with a rigid tendon and no pennation, with
-  fixed ``PathPoint`` s; ``WrapSphere`` / ``WrapCylinder`` ``PathWrap`` s between two adjacent
-  points become MuJoCo-style wrap geoms with a side site two radii out along the quadrant's
-  axis (OpenSim's and MuJoCo's wrapping rules differ, see docs/opensim.md). Force: MuJoCo's
+  fixed ``PathPoint`` s (``Thelen2003Muscle`` is refused: OpenSim has no rigid tendon for it);
+  ``WrapSphere`` / ``WrapCylinder`` ``PathWrap`` s between two adjacent points (or with
+  OpenSim's default range, the whole path, on a two-point path) become MuJoCo-style wrap
+  geoms with a side site two radii out along the quadrant's axis (OpenSim's and MuJoCo's
+  wrapping rules differ, see docs/opensim.md; measured on hand-built models in
+  tests/test_opensim_import_small.py). Force: MuJoCo's
   curves on OpenSim's normalised fibre length ``(l - tendon_slack_length) /
   optimal_fiber_length`` (``range`` 0.75-1.05 and MuJoCo's default curve shape), ``fmax`` =
   ``max_isometric_force``. Groups from the ForceSet object groups ``group:``, ``subgroup:``,
@@ -50,6 +59,8 @@ CUSTOM_AXES = {0: ("rz", (0, 0, 1)), 1: ("rx", (1, 0, 0)), 2: ("ry", (0, 1, 0)),
                3: ("tx", (1, 0, 0)), 4: ("ty", (0, 1, 0)), 5: ("tz", (0, 0, 1))}
 SIX_DOF_JOINTS = tuple(LEVELS) + ("T12-L1",)
 MUJOCO_RANGE = (0.75, 1.05)
+# Thelen2003Muscle is not among them: OpenSim does not implement its rigid tendon
+MUSCLE_TYPES = ("Millard2012EquilibriumMuscle",)
 # MuJoCo's default muscle curve shape (gainprm lmin, lmax, vmax, fpmax, fvmax)
 MUJOCO_SHAPE = {"lmin": 0.5, "lmax": 1.6, "vmax": 1.5, "fpmax": 1.3, "fvmax": 1.2, "scale": 1.0}
 
@@ -148,9 +159,31 @@ def _is_identity(frame):
     return np.allclose(R, np.eye(3), atol=0, rtol=0) and not np.any(p)
 
 
+REQUIRED_BODIES = ("sacrum", "torso", "shoulder_r", "shoulder_l")
+
+
+def check_complete(data: dict, where: str = "model"):
+    """Refuse, naming what is missing, a model without the joints and bodies our model is made
+    of (the pelvis tilt, the five lumbar levels and T12-L1 with six coordinates each, the
+    sacrum, the torso and the two shoulders that carry the hand loads)."""
+    custom = {j["name"] for j in data["joints"] if j["type"] == "CustomJoint"}
+    pin = any(j["type"] == "PinJoint" and [c["name"] for c in j["coordinates"]] == ["pelvis_tilt_rz"]
+              for j in data["joints"])
+    joints = ([] if pin else ["PinJoint with coordinate pelvis_tilt_rz (ground-sacrum)"]) + \
+        [f"CustomJoint {n}" for n in SIX_DOF_JOINTS if n not in custom]
+    bodies = [b for b in REQUIRED_BODIES if b not in {x["name"] for x in data["bodies"]}]
+    if joints or bodies:
+        raise ValueError(
+            f"{where}: not a complete lumbar model: lumbarfdk's model needs a PinJoint pelvis_tilt_rz, the "
+            f"six-coordinate CustomJoints {', '.join(SIX_DOF_JOINTS)} and the bodies {', '.join(REQUIRED_BODIES)}; "
+            f"missing: joints {joints}, bodies {bodies} (joints in the file: "
+            f"{[j['type'] + ' ' + j['name'] for j in data['joints']]})")
+
+
 def osim_to_urdf(data: dict, where: str = "model") -> str:
     """Our URDF of the OpenSim model read by :func:`read_osim` (see the module docstring)."""
     bodies = {b["name"]: b for b in data["bodies"]}
+    check_complete(data, where)
     if not np.allclose(data["gravity"], [0.0, -GRAVITY, 0.0], rtol=0, atol=1e-12):
         raise ValueError(f"{where}: gravity {data['gravity']}: only (0, -{GRAVITY}, 0) is supported")
     coupler = [c for c in data["constraints"] if c["type"] == "CoordinateCouplerConstraint"]
@@ -176,6 +209,8 @@ def osim_to_urdf(data: dict, where: str = "model") -> str:
                 raise ValueError(f"{where}: PinJoint {name}: only the pelvis tilt (coordinate pelvis_tilt_rz) is supported")
             u.joint("pelvis_tilt_rz", "revolute", parent, end, Rp, pp, (0, 0, 1), coords["pelvis_tilt_rz"]["range"])
         elif kind == "CustomJoint" and name in SIX_DOF_JOINTS:
+            if name == "T12-L1":
+                end = f"{name}_link"  # our model's thorax frame at the T12-L1 centre (IAP), always there
             want = {f"{name}_{ax}" for ax in AXES}
             if set(coords) != want:
                 raise ValueError(f"{where}: CustomJoint {name}: coordinates {sorted(coords)}, expected {sorted(want)}")
@@ -255,8 +290,8 @@ def osim_to_muscle_data(data: dict, where: str = "model") -> dict:
     muscles = []
     for mu in data["muscles"]:
         name = mu["name"]
-        if mu["type"] != "Millard2012EquilibriumMuscle":
-            raise ValueError(f"{where}: muscle {name}: {mu['type']} is not supported (Millard2012EquilibriumMuscle only)")
+        if mu["type"] not in MUSCLE_TYPES:
+            raise ValueError(f"{where}: muscle {name}: {mu['type']} is not supported ({' or '.join(MUSCLE_TYPES)} only)")
         if not mu["rigid_tendon"]:
             raise ValueError(f"{where}: muscle {name}: a compliant tendon is not supported (ignore_tendon_compliance)")
         if mu["pennation"] != 0.0:
@@ -268,6 +303,8 @@ def osim_to_muscle_data(data: dict, where: str = "model") -> dict:
         inserts = {}
         for w in mu["wraps"]:
             a, b = w["range"]
+            if (a, b) == (-1, -1) and len(path) == 2:
+                a, b = 1, 2  # OpenSim's default range (the whole path) of a two-point path
             obj = wraps.get(w["object"])
             if obj is None or obj["type"] not in ("WrapSphere", "WrapCylinder"):
                 kind = obj["type"] if obj else "missing"

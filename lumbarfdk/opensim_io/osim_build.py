@@ -407,8 +407,7 @@ def read(model_path: str) -> dict:
             rec = {"name": f.getName(), "type": kind, "groups": groups, "max_isometric_force": mus.getMaxIsometricForce(),
                    "optimal_fiber_length": mus.getOptimalFiberLength(), "tendon_slack_length": mus.getTendonSlackLength(),
                    "pennation": mus.getPennationAngleAtOptimalFiberLength(), "points": [], "wraps": [], "other_points": []}
-            millard = osim.Millard2012EquilibriumMuscle.safeDownCast(f)
-            rec["rigid_tendon"] = bool(millard.get_ignore_tendon_compliance()) if millard is not None else None
+            rec["rigid_tendon"] = bool(mus.get_ignore_tendon_compliance())
             path = mus.getGeometryPath()
             pps = path.getPathPointSet()
             for k in range(pps.getSize()):

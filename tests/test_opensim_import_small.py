@@ -50,6 +50,7 @@ UNSUPPORTED = {
     "ball.osim": r"unsupported joint BallJoint rib_joint \(torso -> rib\)",
     "ellipsoid.osim": r"muscle ES_ell_r: wrap object ell \(WrapEllipsoid\) is not supported",
     "coupled.osim": r"CustomJoint L3-L4: transform axis 3 is not L3-L4_tx along \(1, 0, 0\) with an identity function",
+    "coupler.osim": r"CoordinateCouplerConstraint L4_follows_L5: L4-L5_rz coupled to \['L5-S1_rz'\] is not supported",
     "compliant.osim": r"muscle RA_l: a compliant tendon is not supported",
     "rigid_tendon_muscle.osim": r"muscle RT_r: RigidTendonMuscle is not supported \(Millard2012EquilibriumMuscle only\)",
     "thelen.osim": r"muscle TH_r: Thelen2003Muscle is not supported",
@@ -228,6 +229,16 @@ def _build(outdir: str):
     st = o.CustomJoint.safeDownCast(m.updJointSet().get("L3-L4")).updSpatialTransform()
     st.updTransformAxis(3).set_function(o.LinearFunction(0.5, 0.0))
     save(m, "coupled.osim")
+
+    m, B = skeleton("coupler")  # one level's flexion following another's
+    fixed_muscles(m, B)
+    cc = o.CoordinateCouplerConstraint()
+    cc.setName("L4_follows_L5")
+    cc.setIndependentCoordinateNames(o.ArrayStr("L5-S1_rz", 1))
+    cc.setDependentCoordinateName("L4-L5_rz")
+    cc.setFunction(o.LinearFunction(0.8, 0.0))
+    m.addConstraint(cc)
+    save(m, "coupler.osim")
 
     m, B = skeleton("compliant")
     fixed_muscles(m, B)

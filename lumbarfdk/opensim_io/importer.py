@@ -190,6 +190,11 @@ def osim_to_urdf(data: dict, where: str = "model") -> str:
     others = [f"{c['type']} {c['name']}" for c in data["constraints"] if c["type"] != "CoordinateCouplerConstraint"]
     if others:
         raise ValueError(f"{where}: unsupported constraints: {others}")
+    for c in coupler:
+        if c["dependent"] != "Abs_r3":
+            raise ValueError(f"{where}: CoordinateCouplerConstraint {c['name']}: {c['dependent']} coupled to "
+                             f"{c['independent']} is not supported (our model's coordinates are independent; the "
+                             "only coupling understood is the Abdomen's Abs_r3)")
     children = {}
     for j in data["joints"]:
         children.setdefault(j["parent"]["body"], []).append(j)

@@ -6,7 +6,7 @@ evaluates them with ``python -m lumbarfdk.opensim_io.osim_build evaluate`` (Open
 ``getLength``, ``computeMomentArm``, inverse dynamics, masses). The models are hand-made:
 their own masses, inertias (with products), joint frames (rotated and offset parent frames,
 offset child frames on some levels, none on others) and a handful of Millard muscles
- spanning one to all levels, nothing taken from MyoTorso or our URDF.
+spanning one to all levels, nothing taken from MyoTorso or our URDF.
 
 * ``fixed.osim``: the skeleton lumbarfdk's model is made of (ground-sacrum ``PinJoint``
   ``pelvis_tilt_rz``; ``CustomJoint`` s ``L5-S1`` ... ``L1-L2`` and ``T12-L1`` with six
@@ -53,7 +53,8 @@ UNSUPPORTED = {
     "coupler.osim": r"CoordinateCouplerConstraint L4_follows_L5: L4-L5_rz coupled to \['L5-S1_rz'\] is not supported",
     "compliant.osim": r"muscle RA_l: a compliant tendon is not supported",
     "rigid_tendon_muscle.osim": r"muscle RT_r: RigidTendonMuscle is not supported \(Millard2012EquilibriumMuscle only\)",
-    "thelen.osim": r"muscle TH_r: Thelen2003Muscle is not supported",
+    "thelen.osim": r"muscle TH_r: Thelen2003Muscle is not supported \(Millard2012EquilibriumMuscle only; OpenSim "
+                   r"implements no rigid tendon for it\)",
     "two_levels.osim": r"not a complete lumbar model.*missing: joints \['CustomJoint L1-L2', 'CustomJoint L2-L3', "
                        r"'CustomJoint L3-L4', 'CustomJoint T12-L1'\], bodies \['torso', 'shoulder_r', 'shoulder_l'\]",
 }

@@ -296,7 +296,9 @@ def osim_to_muscle_data(data: dict, where: str = "model") -> dict:
     for mu in data["muscles"]:
         name = mu["name"]
         if mu["type"] not in MUSCLE_TYPES:
-            raise ValueError(f"{where}: muscle {name}: {mu['type']} is not supported ({' or '.join(MUSCLE_TYPES)} only)")
+            why = "; OpenSim implements no rigid tendon for it" if mu["type"] == "Thelen2003Muscle" else ""
+            raise ValueError(f"{where}: muscle {name}: {mu['type']} is not supported "
+                             f"({' or '.join(MUSCLE_TYPES)} only{why})")
         if not mu["rigid_tendon"]:
             raise ValueError(f"{where}: muscle {name}: a compliant tendon is not supported (ignore_tendon_compliance)")
         if mu["pennation"] != 0.0:

@@ -129,9 +129,12 @@ def _loop(setting):
 @needs_slow
 def test_paper_loop_with_opensim_static_optimization(setting):
     """The paper's nested loop (22 deg, coupled) with OpenSim's StaticOptimization in each
-    cycle, as the paper's MATLAB did, against ours. Measured: 27 cycles both; translations
-    7e-11 m apart, rotations 1e-9 rad; per-cycle largest actuator force within 3e-4 N (the one
-    cycle where OpenSim needed convergence 1e-6), 1e-5 N otherwise."""
+    cycle, as the paper's MATLAB did, against ours. Measured (control scale 10): 27 cycles
+    both; coordinates 4e-10 (m or rad) apart; per-cycle largest actuator force within 2.8e-5 N
+    (median 3.6e-6 N); OpenSim succeeded at convergence 1e-6 in 20 of the 27 cycles and
+    needed 1e-5 in the other 7, where activations are up to 1.7e-4 from ours (1.4e-4 at the
+    last cycle; 2.1e-5 at 1e-6). About 160-215 s (1e-7 at control scale 1: about a minute,
+    activations up to 1.9e-4 apart)."""
     model, ours, theirs, used = _loop(setting)
     assert ours.converged and theirs.converged, theirs.message
     assert len(theirs.cycles) == len(ours.cycles) == 27

@@ -508,17 +508,25 @@ def _build_disc_loads(cp: _Compact) -> list[ExportedFunction]:
 
 
 def _nlp_problem(model, axes):
-    """The coupled solver's NLP for ``axes`` (built once per process by lumbarfdk.fdk)."""
+    """The coupled solver's :class:`lumbarfdk.fdk.problem.FDKProblem` for ``axes`` (built once
+    per process by lumbarfdk.fdk)."""
     from lumbarfdk import fdk
 
-    return fdk.solver(model, "coupled").nlp(tuple(axes))
+    return fdk.solver(model, "coupled").problem(tuple(axes))
+
+
+def _jac_g_function(prob) -> ca.Function:
+    """``(w, p) -> (g, dg/dw)`` on the problem's own Jacobian."""
+    W, P = ca.SX.sym("w", prob.w.numel()), ca.SX.sym("p", prob.p.numel())
+    g = prob.g_function(W, P)
+    return ca.Function("nlp_jac_g", [W, P], [g, prob.jacobian(W, P, g)[0]], ["x", "p"], ["g", "jac_g_x"])
 
 
 def _nlp_structure(cp: _Compact, prob, oracle, jac_g_oracle, axes) -> dict:
     """Read the layout of the coupled NLP off the solver itself, so that the export follows
     :mod:`lumbarfdk.fdk.coupled`:
 
-    * ``T`` (30 x nw): x = T w (``prob['x_of_w']`` is linear);
+    * ``T`` (30 x nw): x = T w (``prob.T``);
     * the activations are ``w[n_free : n_free + 210]`` (checked);
     * the equilibrium rows of g are the rows that depend on the activations, and equal
       ``E @ residual`` for a constant ``E`` (found from the activation Jacobians, checked);
@@ -526,10 +534,8 @@ def _nlp_structure(cp: _Compact, prob, oracle, jac_g_oracle, axes) -> dict:
       solver's own graph.
     """
     nw = oracle.size1_in(0)
-    free = np.asarray(prob["free"])
-    n_free, nm = int(free.sum()), cp.nm
-    Wsym = ca.SX.sym("w", nw)
-    T = np.asarray(ca.evalf(ca.densify(ca.jacobian(prob["x_of_w"](Wsym), Wsym))))
+    n_free, nm = prob.n_free, cp.nm
+    T = prob.T
     a_cols = np.arange(n_free, n_free + nm)
     if T.shape != (cp.nq, nw) or np.any(T[:, a_cols]) or np.any(T[:, n_free + nm:]):
         raise RuntimeError("export: unexpected coupled NLP decision layout; update lumbarfdk/export.py")
@@ -539,7 +545,7 @@ def _nlp_structure(cp: _Compact, prob, oracle, jac_g_oracle, axes) -> dict:
     aux_rows = np.flatnonzero(~dense[:, a_cols].any(axis=1))
     # E from d g_eq / d a = E d residual / d a at a generic point.
     rng = np.random.default_rng(3)
-    lb, ub = np.asarray(prob["lbw"]), np.asarray(prob["ubw"])
+    lb, ub = prob.lower, prob.upper
     w = _interior_point(lb, ub, rng)
     pv = _nlp_test_parameters(rng, len(axes))
     jg = np.asarray(ca.DM(jac_g_oracle(w, pv)[1]).full())
@@ -612,20 +618,19 @@ def _nlp_test_parameters(rng, n_axes):
 def _build_fdk_nlp(cp: _Compact, axes=("rz",), expand_casadi: bool = False) -> tuple[list[ExportedFunction], dict]:
     """f, g, grad f, jac g of the coupled FDK NLP (:mod:`lumbarfdk.fdk.coupled`).
 
-    f, grad f and (for .casadi) g are the solver's own graph (``solver.oracle()``); g for C and
+    f, grad f and (for .casadi) g are the solver's own graph (``FDKProblem.nlp_function``); g for C and
     jac g are rebuilt on the compact residual (see :func:`_nlp_structure`) and checked against
     the solver's graphs at random points."""
     model = cp.model
     axes = tuple(axes)
     prob = _nlp_problem(model, axes)
-    solver = prob["solver"]
-    oracle = solver.oracle()
+    oracle = prob.nlp_function
     nw, npar, ng = oracle.size1_in(0), oracle.size1_in(1), oracle.size1_out(1)
     nm, na = cp.nm, len(axes)
     if npar != 180 + 4 + N_HELD + na:
         raise RuntimeError(f"export: unexpected coupled NLP parameters ({npar}); update lumbarfdk/export.py")
     names = ["w_decision", "p_nlp_parameters"]
-    jac_g_oracle = solver.get_function("nlp_jac_g")  # (x, p) -> (g, jac_g_x)
+    jac_g_oracle = _jac_g_function(prob)  # (w, p) -> (g, jac_g)
     sp_jg = jac_g_oracle.sparsity_out(1)
     st = _nlp_structure(cp, prob, oracle, jac_g_oracle, axes)
     T, E, eq_rows, aux_rows, n_free = st["T"], st["E"], st["eq_rows"], st["aux_rows"], st["n_free"]
@@ -694,12 +699,12 @@ def _build_fdk_nlp(cp: _Compact, axes=("rz",), expand_casadi: bool = False) -> t
                                      f"({jac_g_oracle.n_instructions()} instructions) with expand_casadi / --expand"),
                           "c": "MX: chain rule over the compact residual's x- and a-Jacobians"}),
     ]
-    return funcs, {"meta": meta, "solver": solver}
+    return funcs, {"meta": meta, "problem": prob}
 
 
 def _check_nlp(prob, g_oracle, jac_g_oracle, g_c, jg, axes, n=2):
     rng = np.random.default_rng(7)
-    lb, ub = np.asarray(prob["lbw"]), np.asarray(prob["ubw"])
+    lb, ub = prob.lower, prob.upper
     nw = lb.size
     for _ in range(n):
         w = _interior_point(lb, ub, rng)
@@ -931,7 +936,7 @@ def _write_all(model, root: Path, funcs, extra, fmts, include_nlpsol, compile, c
                     f"{time.perf_counter() - t:.1f} s)")
         entries.append(entry)
     if include_nlpsol and "fdk_nlp" in extra:
-        solver = extra["fdk_nlp"]["solver"]
+        solver = extra["fdk_nlp"]["problem"].ipopt()
         solver.save(str(root / "casadi" / f"{NLPSOL_NAME}.casadi"))
         entries.append({
             "name": NLPSOL_NAME, "group": "fdk_nlp",

@@ -293,26 +293,22 @@ class SensitivityTable:
 
 # --------------------------------------------------------------------------- engine
 class _Engine:
-    """Derivative functions of one coupled NLP (built once per solver object)."""
+    """Second-derivative functions of one :class:`lumbarfdk.fdk.problem.FDKProblem` (built once
+    per problem)."""
 
     def __init__(self, prob):
-        solver = prob["solver"]
         self.prob = prob
-        oracle = solver.oracle()
-        nw, npar, ng = oracle.size1_in(0), oracle.size1_in(1), oracle.size1_out(1)
+        nw, npar, ng = prob.w.numel(), prob.p.numel(), prob.constraints.numel()
         self.nw, self.npar, self.ng = nw, npar, ng
         W, P, LG = ca.SX.sym("w", nw), ca.SX.sym("p", npar), ca.SX.sym("lam_g", ng)
-        f, g = oracle(W, P)
+        f, g = prob.nlp_function(W, P)
         grad = ca.gradient(f + ca.dot(LG, g), ca.vertcat(W, P))  # [grad_w L; grad_p L]
         self.grad_l = ca.Function("grad_lagrangian", [W, P, LG], [grad])
         # Columns of d[grad_w L; grad_p L]/dw by forward directional derivatives (exact, no
         # symbolic Hessian): column j gives H[:, j] and, by symmetry, the row j of d2L/dw dp.
         self.hess_dir = self.grad_l.forward(1)
-        self.jac_g = ca.Function("jac_g", [W, P], [g, ca.jacobian(g, W), ca.jacobian(g, P)])
-        self.x_of_w = prob["x_of_w"]
-        Ws = ca.SX.sym("w", nw)
-        self.T = np.asarray(ca.evalf(ca.densify(ca.jacobian(self.x_of_w(Ws), Ws))))  # x = T w
-        self.outputs = _output_function(prob["disc_axes"])
+        self.T = prob.T  # x = T w
+        self.outputs = _output_function(prob.equilibrium.level_axes)
 
     def hessian_columns(self, w, p, lam_g, cols):
         """``H[:, cols]`` (nw x n) and ``d2L/dp dw[:, cols]`` (npar x n) at (w, p, lam_g)."""
@@ -330,26 +326,21 @@ _ENGINES: dict = {}
 
 
 def _engine(prob) -> _Engine:
-    key = id(prob["solver"])
-    if key not in _ENGINES or _ENGINES[key][0] is not prob["solver"]:
-        _ENGINES[key] = (prob["solver"], _Engine(prob))
+    key = id(prob)
+    if key not in _ENGINES or _ENGINES[key][0] is not prob:
+        _ENGINES[key] = (prob, _Engine(prob))
     return _ENGINES[key][1]
 
 
 def _solve_nlp(cs, prob, posture, stiffness, axes):
     """One cold solve of the coupled NLP; returns w, lam_x, lam_g, parameters and the stats."""
     from lumbarfdk.fdk import formulation as fm
-    from lumbarfdk.fdk.equilibrium import Equilibrium
 
-    theta = fm.targets(posture, axes)
     if hasattr(cs, "_check_targets"):
-        cs._check_targets(theta, axes)
-    params = np.concatenate([stiffness.parameter_vector(), Equilibrium.posture_vector(posture), theta])
-    free, scale, nm = np.asarray(prob["free"]), np.asarray(prob["scale"]), cs.model.n_muscles
-    xi = fm.initial_coordinates(posture, axes)
-    w0 = np.concatenate([xi[free] / scale, 0.05 * np.ones(nm), 0.1 * np.ones(len(axes))])
-    solver = prob["solver"]
-    sol = solver(x0=w0, p=params, lbx=prob["lbw"], ubx=prob["ubw"], lbg=0.0, ubg=0.0)
+        cs._check_targets(fm.targets(posture, axes), axes)
+    params = prob.parameter_vector(stiffness, posture)
+    solver = prob.ipopt()
+    sol = solver(x0=prob.initial_guess(posture), p=params, lbx=prob.lower, ubx=prob.upper, lbg=0.0, ubg=0.0)
     stats = solver.stats()
     return (np.asarray(sol["x"]).ravel(), np.asarray(sol["lam_x"]).ravel(), np.asarray(sol["lam_g"]).ravel(),
             params, stats)
@@ -361,14 +352,14 @@ def nlp_derivatives(prob, w, lam_x, lam_g, params, degenerate_tol: float = 1e-5)
     Returns ``(dw, info)``; ``info`` has the active and degenerate bound indices, the KKT
     residual and ``dw_alt`` (degenerate bounds released) for one-sidedness checks."""
     eng = _engine(prob)
-    lb, ub = np.asarray(prob["lbw"], float), np.asarray(prob["ubw"], float)
+    lb, ub = prob.lower, prob.upper
     dist = np.minimum(np.where(np.isfinite(lb), w - lb, np.inf), np.where(np.isfinite(ub), ub - w, np.inf))
     active = np.abs(lam_x) > dist
     degenerate = np.flatnonzero((np.abs(lam_x) < degenerate_tol) & (dist < degenerate_tol))
     cols = np.flatnonzero(~active | np.isin(np.arange(w.size), degenerate))
     Hc, HpTc, grad = eng.hessian_columns(w, params, lam_g, cols)
     pos = {int(c): i for i, c in enumerate(cols)}
-    g, Jw, Jp = (np.asarray(ca.DM(v).full()) for v in eng.jac_g(w, params))
+    g, Jw, Jp = prob.constraint_jacobians(w, params)
     kkt = float(max(np.max(np.abs(grad + lam_x)), np.max(np.abs(g))))
 
     def solve(active_mask):
@@ -418,7 +409,7 @@ def stiffness_sensitivity(model, posture, stiffness, *, solver=None) -> Sensitiv
     stiffness = as_stiffness(stiffness)
     cs = solver if solver is not None else fdk.solver(model, "coupled")
     axes = fm.rule_axes(posture)
-    prob = cs.nlp(axes)
+    prob = cs.problem(axes)
     w, lam_x, lam_g, params, stats = _solve_nlp(cs, prob, posture, stiffness, axes)
     if not stats.get("success", False):
         raise RuntimeError(f"sensitivity: the coupled solve of {posture.name} with {stiffness.name} stiffness failed "
@@ -469,7 +460,7 @@ def stiffness_sensitivity(model, posture, stiffness, *, solver=None) -> Sensitiv
                 "relative": None if rel is None else float(rel),
                 "one_sided": one_sided,
             })
-    names = _decision_names(model, prob, axes)
+    names = prob.decision_names
     return SensitivityTable(
         rows=rows,
         posture=posture.to_dict(),
@@ -481,9 +472,3 @@ def stiffness_sensitivity(model, posture, stiffness, *, solver=None) -> Sensitiv
         degenerate_bounds=[names[i] for i in info["degenerate"]],
         kkt_residual=info["kkt_residual"],
     )
-
-
-def _decision_names(model, prob, axes) -> list[str]:
-    free = np.asarray(prob["free"])
-    return ([c for c, f in zip(model.coordinate_names, free) if f] + list(model.muscle_names)
-            + [f"ratio_t_{ax}" for ax in axes])

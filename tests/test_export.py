@@ -72,7 +72,7 @@ def _points(fn: ex.ExportedFunction, model, n=3, seed=0):
                 args.append(p)
             elif port.name == "w_decision":
                 prob = ex._nlp_problem(model, ("rz",))
-                args.append(ex._interior_point(np.asarray(prob["lbw"]), np.asarray(prob["ubw"]), rng))
+                args.append(ex._interior_point(prob.lower, prob.upper, rng))
             elif port.name == "p_nlp_parameters":
                 args.append(ex._nlp_test_parameters(rng, 1))
             else:  # pragma: no cover
@@ -119,7 +119,7 @@ def test_manifest_and_readme(exported, model):
     assert layouts["k_stiffness_SI"][36 * 3 + 6 * 3 + 3]["name"] == "L4-L5_k44"
     assert layouts["k_stiffness_SI"][36 * 3 + 6 * 3 + 3]["unit"] == "N/m"
     w = layouts["w_decision"]
-    assert len(w) == ex._nlp_problem(model, ("rz",))["lbw"].size
+    assert len(w) == ex._nlp_problem(model, ("rz",)).lower.size
     assert {e["unit"] for e in w} >= {"rad", "mm", "1 (0..1)"}
     assert any(s["name"] == "fdk_nlp_hess_lag" for s in manifest["skipped"])
     readme = (root / "README.md").read_text()
@@ -217,12 +217,12 @@ def test_against_package_functions(built, model):
         assert np.allclose(_dense(tau_b).reshape(5, 6), ref, rtol=1e-14, atol=1e-9)
         assert np.allclose(_dense(comp).ravel(), ref[:, 4]) and np.allclose(_dense(shear).ravel(), ref[:, 3])
         assert np.allclose(_dense(shear_ml).ravel(), ref[:, 5])
-    # The NLP functions against the solver's own oracle.
+    # The NLP functions against the solver's own problem (its f, g and CasADi's Jacobian of g,
+    # which IPOPT calls; the export builds its jac g separately on the compact residual).
     prob = ex._nlp_problem(model, ("rz",))
-    solver = prob["solver"]
-    jac_g = solver.get_function("nlp_jac_g")
+    jac_g = prob.ipopt().get_function("nlp_jac_g")
     for args in _points(funcs["fdk_nlp_g"], model, n=2, seed=3):
-        f_ref, g_ref = solver.oracle()(*args)
+        f_ref, g_ref = prob.nlp_function(*args)
         _close(funcs["fdk_nlp_f"].c_function(*args), f_ref)
         _close(funcs["fdk_nlp_g"].c_function(*args), g_ref)
         _close(funcs["fdk_nlp_jac_g"].c_function(*args), jac_g(*args)[1])
@@ -297,13 +297,13 @@ def test_nlpsol_export_roundtrip(model, tmp_path):
     lbx = np.array([-np.inf if e["lower"] is None else e["lower"] for e in lay])
     ubx = np.array([np.inf if e["upper"] is None else e["upper"] for e in lay])
     prob = ex._nlp_problem(model, ("rz",))
-    assert np.array_equal(lbx, prob["lbw"]) and np.array_equal(ubx, prob["ubw"])
+    assert np.array_equal(lbx, prob.lower) and np.array_equal(ubx, prob.upper)
     post, st = Posture.preset("flexion_22"), Stiffness.preset("uncoupled")
     p = np.concatenate([st.parameter_vector(), Equilibrium.posture_vector(post), fm.targets(post, ("rz",))])
-    free, scale = prob["free"], prob["scale"]
+    free, scale = prob.free, prob.scale
     w0 = np.concatenate([fm.initial_coordinates(post, ("rz",))[free] / scale, 0.05 * np.ones(model.n_muscles), [0.1]])
     a = S(x0=w0, p=p, lbx=lbx, ubx=ubx, lbg=0, ubg=0)
-    b = prob["solver"](x0=w0, p=p, lbx=lbx, ubx=ubx, lbg=0, ubg=0)
+    b = prob.ipopt()(x0=w0, p=p, lbx=lbx, ubx=ubx, lbg=0, ubg=0)
     assert S.stats()["success"]
     assert np.allclose(_dense(a["x"]), _dense(b["x"]), rtol=1e-8, atol=1e-8)
 

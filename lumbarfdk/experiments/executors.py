@@ -77,8 +77,8 @@ def init_worker(setups: list[dict] | None = None, ignore_sigint: bool = True, en
             from lumbarfdk import fdk
 
             s = fdk.solver(model, setup["method"])
-            if hasattr(s, "nlp"):
-                s.nlp()  # build the sagittal NLP now, in parallel on every worker
+            if hasattr(s, "problem"):
+                s.problem().ipopt()  # build the sagittal NLP now, in parallel on every worker
         except Exception:  # noqa: BLE001 -- the point itself will report the problem
             pass
 

@@ -25,7 +25,8 @@ import casadi as ca
 import numpy as np
 
 from lumbarfdk.fdk import formulation as fm
-from lumbarfdk.fdk.coupled import CoupledSolver, fdk_equations, finish_solution
+from lumbarfdk.fdk.coupled import CoupledSolver, finish_solution
+from lumbarfdk.fdk.problem import fdk_equations
 from lumbarfdk.fdk.equilibrium import Equilibrium
 
 MULTIPLIER_SCALE = 1e-2  # lambda is of order activation / (Fmax * moment arm)

@@ -40,6 +40,9 @@ from lumbarfdk.fdk.equilibrium import Equilibrium
 from lumbarfdk.fdk.problem import FDKProblem
 from lumbarfdk.fdk.solution import Solution
 
+_PROBLEMS: dict = {}  # id(equilibrium) -> (equilibrium, {formulation key: FDKProblem})
+
+
 class CoupledSolver:
     """Solves many postures and stiffnesses on one :class:`FDKProblem` per formulation key
     (rule axes, rule, T12-L1 mode, preload blocks). Warm starts are explicit:
@@ -57,11 +60,18 @@ class CoupledSolver:
 
     def problem(self, axes=("rz",), rule="ratio-t", t12l1="locked", stiffness=None) -> FDKProblem:
         """The problem of a formulation (built on first use; a preload-dependent stiffness adds
-        its blocks as constants)."""
+        its blocks as constants). Problems hold no solve state, so every solver of the same
+        equilibrium shares them (a fresh solver, or the fixed-point solver's start, builds
+        nothing again)."""
         key = (tuple(axes), rule, t12l1, preload_key(stiffness))
         if key not in self._problems:
-            blocks = stiffness.preload_blocks if key[3] else None
-            self._problems[key] = FDKProblem(self.eq, key[:3], blocks)
+            shared = _PROBLEMS.setdefault(id(self.eq), (self.eq, {}))
+            if shared[0] is not self.eq:  # a new equilibrium at a recycled id
+                shared = _PROBLEMS[id(self.eq)] = (self.eq, {})
+            if key not in shared[1]:
+                blocks = stiffness.preload_blocks if key[3] else None
+                shared[1][key] = FDKProblem(self.eq, key[:3], blocks)
+            self._problems[key] = shared[1][key]
         return self._problems[key]
 
     # ---------------------------------------------------------------- warm starts (public)

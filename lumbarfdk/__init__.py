@@ -14,12 +14,14 @@ _os.environ.setdefault("OMP_NUM_THREADS", "1")
 __version__ = "0.1.0"
 
 
-def load_model(subject=None, scaled=True, passive="none", symmetric_muscles=True):
+def load_model(subject=None, scaled=True, passive="none", symmetric_muscles=True, muscle_parameters=None):
     """Load the lumbar spine model (see :class:`lumbarfdk.model.lumbar_model.LumbarModel`).
 
     ``subject``: a :class:`lumbarfdk.model.anthropometry.Subject` or a dict of its fields
     (default 70 kg, 1.70 m male); ``scaled=False``: the source masses, no arms;
     ``passive``: passive muscle force model, ``'source'``, ``'thelen'`` or ``'none'``.
+    ``muscle_parameters``: ``'corrected'`` (default) or ``'source'`` (MyoTorso 0.2.4's fibre
+    parameters of the 16 degenerate muscles, issue 9; default with ``symmetric_muscles=False``).
     A path ending in ``.osim`` as ``subject`` imports that OpenSim model instead
     (:mod:`lumbarfdk.opensim_io.importer`; needs the ``opensim`` package).
     """
@@ -30,4 +32,5 @@ def load_model(subject=None, scaled=True, passive="none", symmetric_muscles=True
 
         return load_osim(subject, passive=passive)
 
-    return LumbarModel.load(subject=subject, scaled=scaled, passive=passive, symmetric_muscles=symmetric_muscles)
+    return LumbarModel.load(subject=subject, scaled=scaled, passive=passive, symmetric_muscles=symmetric_muscles,
+                            muscle_parameters=muscle_parameters)

@@ -88,10 +88,15 @@ class LumbarModel:
     levels = LEVELS
 
     def __init__(self, urdf_xml: str, urdf_path: Path, subject: Subject, scaled: bool, passive: str,
-                 symmetric_muscles: bool = True, muscles=None):
+                 symmetric_muscles: bool = True, muscles=None, muscle_parameters: str | None = None):
         """``muscles``: a ready :class:`~lumbarfdk.model.muscles.MuscleSet` used as it is (an
-        imported model's); default: MyoTorso's, mirrored and scaled for the subject."""
-        from lumbarfdk.model.muscles import MuscleSet
+        imported model's); default: MyoTorso's, mirrored and scaled for the subject.
+
+        ``muscle_parameters``: ``'corrected'`` (default with symmetric muscles): the 16 degenerate
+        muscles per side get the optimal fibre and tendon slack lengths of
+        ``lumbarfdk/data/muscle_parameters.yaml`` (issue 9); ``'source'``: MyoTorso 0.2.4's
+        parameters unchanged (default with ``symmetric_muscles=False``, the MuJoCo comparison)."""
+        from lumbarfdk.model.muscles import MUSCLE_PARAMETER_SETS, MuscleSet, load_fibre_parameters
         from lumbarfdk.symbolic_dynamics import SymbolicDynamics
 
         if passive not in PASSIVE_MODELS:
@@ -101,11 +106,19 @@ class LumbarModel:
         self.dynamics = SymbolicDynamics.from_urdf_string(urdf_xml, gravity=(0.0, -GRAVITY, 0.0))
         self.coordinate_names = coordinate_names()
         self.symmetric_muscles = symmetric_muscles
+        if muscle_parameters is None:
+            muscle_parameters = "corrected" if symmetric_muscles else "source"
+        if muscle_parameters not in MUSCLE_PARAMETER_SETS:
+            raise ValueError(f"muscle_parameters = {muscle_parameters!r}: allowed values are "
+                             f"{list(MUSCLE_PARAMETER_SETS)}")
+        self.muscle_parameters = muscle_parameters if muscles is None else "imported"
         if muscles is None:
             scale = subject.length_scale if scaled else 1.0
             muscles = MuscleSet.load()
             if symmetric_muscles:
                 muscles = mirror_source_asymmetry(muscles)
+            if muscle_parameters == "corrected":
+                muscles = muscles.with_fibre_parameters(load_fibre_parameters())
             muscles = muscles.scaled(scale) if scale != 1.0 else muscles
             strength = subject.strength_scale if scaled else 1.0
             muscles = muscles.strength_scaled(strength) if strength != 1.0 else muscles
@@ -119,7 +132,7 @@ class LumbarModel:
     # ---------------------------------------------------------------- construction
     @classmethod
     def load(cls, subject: Subject | dict | None = None, scaled: bool = True, passive: str = "none",
-             symmetric_muscles: bool = True):
+             symmetric_muscles: bool = True, muscle_parameters: str | None = None):
         """The default model (70 kg, 170 cm male) or one for ``subject``.
 
         ``scaled=False`` keeps the source masses (no arms), for comparison with MyoTorso.
@@ -129,7 +142,7 @@ class LumbarModel:
         if isinstance(subject, dict):
             subject = Subject(**subject)
         subject = subject or Subject()
-        return _load_cached(subject, bool(scaled), passive, bool(symmetric_muscles))
+        return _load_cached(subject, bool(scaled), passive, bool(symmetric_muscles), muscle_parameters)
 
     @classmethod
     def from_urdf(cls, path, passive: str = "none"):
@@ -434,6 +447,7 @@ class LumbarModel:
             "subject": {"mass_kg": self.subject.mass_kg, "height_m": self.subject.height_m, "sex": self.subject.sex},
             "scaled": self.scaled,
             "passive": self.passive,
+            "muscle_parameters": self.muscle_parameters,
             "bodies": self.body_masses(),
             "coordinates": {n: (float(a), float(b)) for n, a, b in zip(self.coordinate_names, lo, hi)},
             "muscle_groups": groups,
@@ -441,7 +455,8 @@ class LumbarModel:
 
 
 @functools.lru_cache(maxsize=8)
-def _load_cached(subject: Subject, scaled: bool, passive: str, symmetric_muscles: bool) -> LumbarModel:
+def _load_cached(subject: Subject, scaled: bool, passive: str, symmetric_muscles: bool,
+                 muscle_parameters: str | None = None) -> LumbarModel:
     if scaled and subject == Subject() and REPO_URDF.is_file():
         path = REPO_URDF
         xml = path.read_text()
@@ -453,7 +468,8 @@ def _load_cached(subject: Subject, scaled: bool, passive: str, symmetric_muscles
             tmp = path.with_suffix(".tmp")
             tmp.write_text(xml)
             tmp.replace(path)
-    return LumbarModel(xml, path, subject, scaled, passive, symmetric_muscles)
+    return LumbarModel(xml, path, subject, scaled, passive, symmetric_muscles,
+                       muscle_parameters=muscle_parameters)
 
 
 # In MyoTorso 0.2.4 every site of LTpT_T12_l lies on the right side (z > 0): a copy of

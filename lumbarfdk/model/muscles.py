@@ -35,6 +35,10 @@ from lumbarfdk.model import muscle_paths as _paths
 FORMAT = "lumbarfdk.muscle_set/1"
 MODEL_NAME = "myotorso"
 DATA_PATH = Path(__file__).resolve().parent.parent / "data" / "myotorso_muscles.json"
+# corrected optimal fibre / tendon slack lengths of the degenerate muscles (issue 9), derived by
+# scripts/derive_muscle_parameters.py; see the file's "rule", "why" and "sources"
+PARAMETERS_PATH = Path(__file__).resolve().parent.parent / "data" / "muscle_parameters.yaml"
+MUSCLE_PARAMETER_SETS = ("corrected", "source")
 
 # files of the myo-sim package from which myo_sim.build.compose builds 'myotorso' (the muscle
 # related ones first); paths relative to myo_sim.MODELS_DIR
@@ -389,6 +393,36 @@ class MuscleSet:
         data.setdefault("provenance", {})["scaled_by"] = s * self.provenance.get("scaled_by", 1.0)
         return MuscleSet(data)
 
+    def with_fibre_parameters(self, table: Mapping[str, Mapping]) -> "MuscleSet":
+        """Copy with new optimal fibre length ``L0`` and tendon slack length ``LT`` (m).
+
+        ``table`` maps a muscle name without side suffix (both sides get the values) or with it
+        to ``{"optimal_fibre_length_m": L0, "tendon_slack_length_m": LT}``. MuJoCo's muscle
+        model has no separate L0/LT: they are expressed through ``range`` (normalised length at
+        the ends of ``lengthrange``), ``range[k] = (lengthrange[k] - LT) / L0``, so
+        ``normalized_length(l) = (l - LT) / L0`` exactly; ``lengthrange`` stays.
+        """
+        data = copy.deepcopy(self.data)
+        done = set()
+        for mu in data["muscles"]:
+            key = mu["name"] if mu["name"] in table else mu["name"][:-2]
+            if key not in table:
+                continue
+            L0 = float(table[key]["optimal_fibre_length_m"])
+            LT = float(table[key]["tendon_slack_length_m"])
+            if not (np.isfinite(L0) and np.isfinite(LT) and L0 > 0 and LT >= 0):
+                raise ValueError(f"{key}: optimal_fibre_length_m must be > 0 and tendon_slack_length_m "
+                                 f">= 0 (m), got {L0!r}, {LT!r}")
+            lr0, lr1 = mu["lengthrange"]
+            mu["range"] = [(lr0 - LT) / L0, (lr1 - LT) / L0]
+            mu["gainprm"] = list(mu["range"]) + list(mu["gainprm"][2:])
+            done.add(key)
+        missing = sorted(set(table) - done)
+        if missing:
+            raise ValueError(f"muscle parameter table names unknown muscles: {missing}")
+        data.setdefault("provenance", {})["fibre_parameters"] = sorted(done)
+        return MuscleSet(data)
+
     def strength_scaled(self, factor: float) -> "MuscleSet":
         """Copy with every maximal isometric force ``fmax`` multiplied by ``factor``."""
         data = copy.deepcopy(self.data)
@@ -473,6 +507,17 @@ class MuscleSet:
         return act + self.passive_force(length, "source")
 
 
+def load_fibre_parameters(path: str | Path | None = None) -> dict:
+    """The corrected-parameter table (``lumbarfdk/data/muscle_parameters.yaml``): name -> entry."""
+    import yaml
+
+    path = PARAMETERS_PATH if path is None else Path(path)
+    data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    if not isinstance(data, dict) or data.get("format") != "lumbarfdk.muscle_parameters/1":
+        raise ValueError(f"{path}: not a lumbarfdk.muscle_parameters/1 file")
+    return dict(data["muscles"])
+
+
 def load_muscle_set(path: str | Path | None = None) -> MuscleSet:
     """Shortcut for :meth:`MuscleSet.load`."""
     return MuscleSet.load(path)
@@ -484,6 +529,7 @@ def path_lengths(muscle_set, body_pose, return_wraps=False):
 
 
 __all__ = [
-    "GROUP_NAMES", "SUBGROUP_NAMES", "MuscleSet", "classify", "dumps_muscle_set",
+    "GROUP_NAMES", "MUSCLE_PARAMETER_SETS", "SUBGROUP_NAMES", "MuscleSet", "classify", "dumps_muscle_set",
+    "load_fibre_parameters",
     "extract_muscle_set", "load_muscle_set", "path_lengths", "write_muscle_set",
 ]

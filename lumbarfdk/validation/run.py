@@ -21,6 +21,30 @@ from lumbarfdk.validation.conversions import ghezelbash_idp_MPa, nachemson_idp_M
 LEVELS = ("L1-L2", "L2-L3", "L3-L4", "L4-L5", "L5-S1")
 CONVERSIONS = ("ghezelbash", "nachemson")
 
+# Fail fast: every converging catalogue task converges in 17-26 IPOPT iterations (measured, coupled
+# method, both rules); the solver's default limit (500) lets a task the rule cannot satisfy run for
+# half a minute. 100 iterations is four times the slowest converging task.
+FAIL_FAST_IPOPT = {"ipopt.max_iter": 100}
+
+
+def task_solver(model, method: str, ipopt_options: dict | None = FAIL_FAST_IPOPT):
+    """A solve function ``f(posture, stiffness, rule) -> Solution`` for the validation tasks.
+
+    ``coupled``: its own :class:`~lumbarfdk.fdk.coupled.CoupledSolver` with ``ipopt_options``
+    (the public constructor option; the shared solver of ``lumbarfdk.fdk.solve`` is untouched);
+    other methods: ``lumbarfdk.fdk.solve`` as it is."""
+    from lumbarfdk.fdk import get_equilibrium, solve
+    from lumbarfdk.model.iap import resolve
+
+    if method != "coupled" or not ipopt_options:
+        return lambda posture, stiffness, rule: solve(model, posture, stiffness, method=method, rule=rule)
+    from lumbarfdk.fdk.coupled import CoupledSolver
+    from lumbarfdk.fdk.formulation import Formulation
+
+    cs = CoupledSolver(get_equilibrium(model), ipopt_options=dict(ipopt_options))
+    return lambda posture, stiffness, rule: cs.solve(resolve(model, posture), stiffness,
+                                                    formulation=Formulation(rule=rule))
+
 
 def statistics(measured, predicted) -> dict:
     """Pooled R^2 (of the identity: 1 - SS_res/SS_tot), Pearson r, RMSE, OLS slope and
@@ -44,10 +68,13 @@ def statistics(measured, predicted) -> dict:
 
 
 def run_validation(stiffness_name="coupled", method="coupled", rule="ratio-t", tasks=None, catalogue=CATALOGUE,
-                   iap_model="moment", passive="none") -> dict:
+                   iap_model="moment", passive="none", kinematics_check=True, model=None,
+                   ipopt_options: dict | None = FAIL_FAST_IPOPT) -> dict:
+    """Solve the catalogue's tasks (all, or the names in ``tasks``) and the kinematics posture
+    (unless ``kinematics_check=False``). ``model``: a ready model of the catalogue's subject
+    (default: loaded here). ``ipopt_options``: passed to the coupled solver (fail fast)."""
     import lumbarfdk
     from lumbarfdk.bushing import Stiffness
-    from lumbarfdk.fdk import solve
     from lumbarfdk.model.anthropometry import Subject
     from lumbarfdk.model.iap import resolve
 
@@ -60,7 +87,11 @@ def run_validation(stiffness_name="coupled", method="coupled", rule="ratio-t", t
             raise ValueError(f"--tasks: unknown task(s) {bad}; allowed: {sorted(known)}")
         all_tasks = [t for t in all_tasks if t.name in tasks]
     sub = cat["subject"]
-    model = lumbarfdk.load_model(subject=Subject(float(sub["mass_kg"]), float(sub["height_m"]), sub["sex"]), passive=passive)
+    t_start = time.perf_counter()
+    if model is None:
+        model = lumbarfdk.load_model(subject=Subject(float(sub["mass_kg"]), float(sub["height_m"]), sub["sex"]),
+                                     passive=passive)
+    solve_task = task_solver(model, method, ipopt_options)
     stiffness = Stiffness.preset(stiffness_name)
     area, rel = float(sub["disc_area_mm2"]), float(cat["relative_tolerance"])
     rows = []
@@ -74,7 +105,7 @@ def run_validation(stiffness_name="coupled", method="coupled", rule="ratio-t", t
         posture = resolve(model, task.build_posture(iap_model))
         t0 = time.perf_counter()
         try:
-            sol = solve(model, posture, stiffness, method=method, rule=rule)
+            sol = solve_task(posture, stiffness, rule)
         except ValueError as exc:  # outside the model's range of motion
             row.update(modelled=False, reason=f"cannot be solved: {exc}")
             rows.append(row)
@@ -83,7 +114,10 @@ def run_validation(stiffness_name="coupled", method="coupled", rule="ratio-t", t
         g, n = ghezelbash_idp_MPa(F, th, area), nachemson_idp_MPa(F, area)
         row.update(posture=posture.to_dict(), converged=bool(sol.converged), message=sol.message[:300],
                    compression_L4L5_N=F, flexion_L4L5_deg=th, iap_N=posture.iap_N,
-                   flexion_deg=sol.flexion_deg, solve_time_s=time.perf_counter() - t0)
+                   flexion_deg=sol.flexion_deg, solve_time_s=time.perf_counter() - t0,
+                   ipopt_status=sol.message.split(";")[0], iterations=int(sol.iterations),
+                   saturated=[n for n, a in zip(sol.muscle_names, sol.activations) if a > 0.999],
+                   shortfall_Nm=dict(sol.shortfall or {}), ratio_t=dict(sol.ratio_t))
         for name, value in (("ghezelbash", g), ("nachemson", n)):
             row[f"{name}_MPa"] = value
             row[f"{name}_difference_MPa"] = value - task.measured_MPa
@@ -91,21 +125,23 @@ def run_validation(stiffness_name="coupled", method="coupled", rule="ratio-t", t
         rows.append(row)
     solved = [r for r in rows if r.get("converged")]
     stats_ = {c: statistics([r["measured_MPa"] for r in solved], [r[f"{c}_MPa"] for r in solved]) for c in CONVERSIONS}
-    kin = kinematics(model, stiffness, method, rule, cat.get("kinematics"))
+    kin = kinematics(model, stiffness, method, rule, cat.get("kinematics"), solve_task) if kinematics_check else None
     return {"catalogue": str(Path(catalogue).name), "subject": sub, "stiffness": stiffness_name, "method": method,
-            "rule": rule, "iap_model": iap_model, "passive": passive, "relative_tolerance": rel, "tasks": rows,
-            "statistics": stats_, "kinematics": kin}
+            "rule": rule, "iap_model": iap_model, "passive": passive,
+            "muscle_parameters": getattr(model, "muscle_parameters", "source"), "ipopt_options": dict(ipopt_options or {}),
+            "relative_tolerance": rel, "tasks": rows, "statistics": stats_, "kinematics": kin,
+            "elapsed_s": time.perf_counter() - t_start}
 
 
-def kinematics(model, stiffness, method, rule, spec) -> dict | None:
+def kinematics(model, stiffness, method, rule, spec, solve_task=None) -> dict | None:
     """Per-level flexion of the catalogue's kinematics posture against the in vivo shares."""
     if not spec:
         return None
-    from lumbarfdk.fdk import solve
     from lumbarfdk.posture import Posture
 
+    solve_task = solve_task or task_solver(model, method)
     post = Posture.preset(spec["posture"]["preset"]) if "preset" in spec["posture"] else Posture().with_values(**spec["posture"])
-    sol = solve(model, post, stiffness, method=method, rule=rule)
+    sol = solve_task(post, stiffness, rule)
     flex = sol.flexion_deg
     l2s1 = sum(flex[lv] for lv in LEVELS[1:])
     shares = spec["aiyangar_2015_share_of_L2S1"]

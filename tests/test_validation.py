@@ -123,3 +123,15 @@ def test_validate_command_on_two_tasks(tmp_path):
     assert main(["validate", "--out", str(out), "--tasks", "standing_relaxed"]) == 2
     assert main(["validate", "--out", str(tmp_path / "v2"), "--tasks", "no_such_task"]) == 2
     assert not (tmp_path / "v2").exists()
+
+
+def test_reproduce_report_has_a_validation_section(tmp_path):
+    from lumbarfdk.experiments.report import validation_section
+
+    lines = validation_section(tmp_path, tasks=("lumbar_flexion_20",))
+    text = "\n".join(lines)
+    assert lines[0] == "## In vivo validation (subset)"
+    assert "| lumbar_flexion_20 | 0.79 |" in text and "whole catalogue" in text
+    assert (tmp_path / "validation" / "report.md").is_file()
+    res = json.loads((tmp_path / "validation" / "validation.json").read_text())
+    assert res["muscle_parameters"] == "corrected" and res["ipopt_options"] == {"ipopt.max_iter": 100}

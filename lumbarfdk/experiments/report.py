@@ -231,6 +231,55 @@ def _mean(st) -> str:
     return f"{st['mean']:.2f} s mean ({st['min']:.2f}-{st['max']:.2f} s, {st['n']} points)"
 
 
+# The validation tasks `reproduce` runs: the catalogue's standing tasks that share one NLP (the
+# flexion formulation of the paper's rule) plus standing upright, to keep reproduce fast (one
+# model of Wilke's subject and two NLP builds). `lumbarfdk validate` runs the whole catalogue.
+REPRODUCE_VALIDATION_TASKS = ("standing_relaxed", "lumbar_flexion_10", "lumbar_flexion_20", "lumbar_flexion_30",
+                              "lumbar_flexion_36", "standing_bent_forward", "full_flexion")
+
+
+def validation_section(out: Path, tasks=REPRODUCE_VALIDATION_TASKS) -> list[str]:
+    """Run the in vivo validation on ``tasks`` (rule ratio-t, coupled stiffness and method, IAP
+    moment model), write it to ``out/validation/`` and return the report section's lines."""
+    from lumbarfdk.validation.run import run_validation, write_outputs
+
+    vdir = Path(out) / "validation"
+    lines = ["## In vivo validation (subset)", ""]
+    try:
+        res = run_validation(tasks=list(tasks))
+        if vdir.exists():
+            import shutil
+
+            shutil.rmtree(vdir)
+        write_outputs(res, vdir)
+    except Exception as exc:  # the paper's figures stay valid; say what failed
+        return lines + [f"**Validation not run**: {type(exc).__name__}: {_md_escape(exc)}", ""]
+    lines += [f"L4-L5 intradiscal pressure of {len(tasks)} of the catalogue's tasks (Wilke et al. 1999, 2001), "
+              f"rule `{res['rule']}`, stiffness `{res['stiffness']}`, IAP `{res['iap_model']}`, muscle parameters "
+              f"`{res['muscle_parameters']}`; {res['elapsed_s']:.1f} s. Only these tasks are run here, for speed; "
+              "`lumbarfdk validate --out DIR` runs the whole catalogue (docs/validation.md has its table): with this rule "
+              "the loaded upright tasks, the extension, the lateral bend and the twists do not converge (the rule, "
+              "not a solver limit: docs/validation.md says why per task), so these pooled figures are not a "
+              "whole-catalogue result. "
+              f"Full report: [validation/report.md](validation/report.md).", "",
+              "| task | measured (MPa) | Ghezelbash Eq. 6 (MPa) | Nachemson (MPa) | within tolerance (G) | converged |",
+              "|---|---|---|---|---|---|"]
+    for r in res["tasks"]:
+        if not r.get("modelled") or "ghezelbash_MPa" not in r:
+            continue
+        lines.append(f"| {r['task']} | {r['measured_MPa']:.2f} | {r['ghezelbash_MPa']:.3f} | {r['nachemson_MPa']:.3f} | "
+                     f"{'yes' if r['ghezelbash_within'] else '**no**'} | {'yes' if r['converged'] else '**no**'} |")
+    st = res["statistics"]["ghezelbash"]
+    if "slope" in st:
+        lines += ["", f"Pooled (Ghezelbash, n {st['n']}, these tasks only): R^2 (identity) {st['r2_identity']:.3f}, "
+                      f"r {st['r']:.3f}, RMSE {st['rmse_MPa']:.3f} MPa, slope {st['slope']:.3f} "
+                      f"[{st['slope_ci95'][0]:.3f}, {st['slope_ci95'][1]:.3f}], intercept {st['intercept_MPa']:.3f} MPa "
+                      f"[{st['intercept_ci95_MPa'][0]:.3f}, {st['intercept_ci95_MPa'][1]:.3f}]. Ghezelbash et al. 2016 "
+                      "report r 0.984, RMSE 0.14 MPa, Bruno et al. 2015 r 0.91, over more tasks."]
+    lines += ["", "![predicted versus measured](validation/predicted_vs_measured.png)", ""]
+    return lines
+
+
 def write_report(out: Path, finished: list, results: Results, stats: dict, env: dict, executor: dict) -> Path:
     """``out/report.md``: every figure, its data files, the paper-versus-ours table, the run."""
     from lumbarfdk.experiments.runner import atomic_write
@@ -276,6 +325,7 @@ def write_report(out: Path, finished: list, results: Results, stats: dict, env: 
         if failed:
             lines.append("")
     lines += [paper_table_markdown(results, title=True), ""]
+    lines += validation_section(out)
     lines += ["## Run", "", "| item | value |", "|---|---|"]
     for k, v in stats.items():
         if isinstance(v, dict):

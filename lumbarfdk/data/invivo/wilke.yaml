@@ -67,11 +67,11 @@ tasks:
      posture: {lateral_bend_deg: 18.0},
      choices: "18 deg to the right, all of the trunk's bend given to L1-S1 (the model has no thoracic joints below T12-L1 that bend; an upper bound of the lumbar bend)"}
   - {name: axial_twist_left_24, source: wilke2001, measured_MPa: 0.70,
-     description: "standing axial twist, 24 deg to the left (trunk)", posture: {axial_twist_deg: 24.0},
-     choices: "all 24 deg of the trunk's twist given to L1-S1 (+ = front turning left); the model's L1-S1 range is +-48.7 deg, but in vivo much of the twist is thoracic and pelvic: an upper bound"}
+     description: "standing axial twist, 24 deg to the left (trunk)", posture: {axial_twist_deg: 3.87},
+     choices: "L1-S1 takes 7.25/45 of the trunk's twist (+ = front turning left): Fujii et al. 2007 (Eur Spine J 16:1867-1874, 3D MRI, 10 volunteers) measured 1.2-1.7 deg of axial rotation per lumbar segment at 45 deg of trunk rotation, 5 x 1.45 = 7.25 deg over L1-S1 (range 6.0-8.5 deg); so 24 x 7.25/45 = 3.87 deg (3.2-4.5); the rest is thoracic and pelvic, which the model does not carry (a vertical-axis rotation above T12-L1 or of the pelvis does not change the gravity moments). Until issue 9's revision all 24 deg were given to L1-S1 (an upper bound outside the in vivo lumbar range)"}
   - {name: axial_twist_right_17, source: wilke2001, measured_MPa: 0.60,
-     description: "standing axial twist, 17 deg to the right (trunk)", posture: {axial_twist_deg: -17.0},
-     choices: "as axial_twist_left_24"}
+     description: "standing axial twist, 17 deg to the right (trunk)", posture: {axial_twist_deg: -2.74},
+     choices: "as axial_twist_left_24: 17 x 7.25/45 = 2.74 deg of L1-S1 twist to the right (2.3-3.2)"}
 kinematics:
   posture: {preset: flexion_45}
   posture_note: "the paper's 45-deg posture with 3.6 kg per hand, Wu et al. 2014's fluoroscopy posture"

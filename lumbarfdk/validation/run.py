@@ -27,6 +27,9 @@ CONVERSIONS = ("ghezelbash", "nachemson")
 FAIL_FAST_IPOPT = {"ipopt.max_iter": 100}
 
 
+_TASK_SOLVERS: dict = {}
+
+
 def task_solver(model, method: str, ipopt_options: dict | None = FAIL_FAST_IPOPT):
     """A solve function ``f(posture, stiffness, rule) -> Solution`` for the validation tasks.
 
@@ -41,7 +44,10 @@ def task_solver(model, method: str, ipopt_options: dict | None = FAIL_FAST_IPOPT
     from lumbarfdk.fdk.coupled import CoupledSolver
     from lumbarfdk.fdk.formulation import Formulation
 
-    cs = CoupledSolver(get_equilibrium(model), ipopt_options=dict(ipopt_options))
+    key = (id(model), tuple(sorted(ipopt_options.items())))
+    if key not in _TASK_SOLVERS:  # built NLPs are reused by later validations in this process
+        _TASK_SOLVERS[key] = (model, CoupledSolver(get_equilibrium(model), ipopt_options=dict(ipopt_options)))
+    cs = _TASK_SOLVERS[key][1]
     return lambda posture, stiffness, rule: cs.solve(resolve(model, posture), stiffness,
                                                     formulation=Formulation(rule=rule))
 

@@ -21,9 +21,10 @@ from lumbarfdk.validation.conversions import ghezelbash_idp_MPa, nachemson_idp_M
 LEVELS = ("L1-L2", "L2-L3", "L3-L4", "L4-L5", "L5-S1")
 CONVERSIONS = ("ghezelbash", "nachemson")
 
-# Fail fast: every converging catalogue task converges in 17-26 IPOPT iterations (measured, coupled
-# method, both rules); the solver's default limit (500) lets a task the rule cannot satisfy run for
-# half a minute. 100 iterations is four times the slowest converging task.
+# Fail fast: every converging catalogue task converges in 17-55 IPOPT iterations (measured, coupled
+# method, both rules; 55 = min-effort extension, the others <= 39); the solver's default limit (500)
+# let a task the rule cannot satisfy run for half a minute (the twists). The tasks that stop at 100
+# also failed at 500 (docs/validation.md section 6).
 FAIL_FAST_IPOPT = {"ipopt.max_iter": 100}
 
 

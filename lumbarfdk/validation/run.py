@@ -23,8 +23,7 @@ CONVERSIONS = ("ghezelbash", "nachemson")
 
 # Fail fast: every converging catalogue task converges in 17-55 IPOPT iterations (measured, coupled
 # method, both rules; 55 = min-effort extension, the others <= 39); the solver's default limit (500)
-# let a task the rule cannot satisfy run for half a minute (the twists). The tasks that stop at 100
-# also failed at 500 (docs/validation.md section 6).
+# let a task the rule cannot satisfy run for half a minute (the twists; docs/validation.md section 6).
 FAIL_FAST_IPOPT = {"ipopt.max_iter": 100}
 
 

@@ -515,13 +515,6 @@ def _nlp_problem(model, axes):
     return fdk.solver(model, "coupled").problem(tuple(axes))
 
 
-def _jac_g_function(prob) -> ca.Function:
-    """``(w, p) -> (g, dg/dw)`` on the problem's own Jacobian."""
-    W, P = ca.SX.sym("w", prob.w.numel()), ca.SX.sym("p", prob.p.numel())
-    g = prob.g_function(W, P)
-    return ca.Function("nlp_jac_g", [W, P], [g, prob.jacobian(W, P, g)[0]], ["x", "p"], ["g", "jac_g_x"])
-
-
 def _nlp_structure(cp: _Compact, prob, oracle, jac_g_oracle, axes) -> dict:
     """Read the layout of the coupled NLP off the solver itself, so that the export follows
     :mod:`lumbarfdk.fdk.coupled`:
@@ -630,7 +623,7 @@ def _build_fdk_nlp(cp: _Compact, axes=("rz",), expand_casadi: bool = False) -> t
     if npar != 180 + 4 + N_HELD + na:
         raise RuntimeError(f"export: unexpected coupled NLP parameters ({npar}); update lumbarfdk/export.py")
     names = ["w_decision", "p_nlp_parameters"]
-    jac_g_oracle = _jac_g_function(prob)  # (w, p) -> (g, jac_g)
+    jac_g_oracle = prob.jac_g_function  # (w, p) -> (g, jac_g): IPOPT's own
     sp_jg = jac_g_oracle.sparsity_out(1)
     st = _nlp_structure(cp, prob, oracle, jac_g_oracle, axes)
     T, E, eq_rows, aux_rows, n_free = st["T"], st["E"], st["eq_rows"], st["aux_rows"], st["n_free"]

@@ -15,8 +15,8 @@ same functions, so none of them reaches into another's private state.
 
 Cost: the Jacobian of ``g`` (2 M SX instructions: second derivatives of 210 wrapped muscle
 paths) is derived once per problem, in about 5 s, and shared by every IPOPT instance built on
-the problem (cold and warm-start settings): IPOPT calls it through ``custom_jacobian``, so a
-second instance costs milliseconds instead of a second derivation.
+the problem (cold and warm-start settings) and by the sensitivities: a second instance costs
+milliseconds instead of a second derivation (see :meth:`FDKProblem.ipopt`).
 """
 
 from __future__ import annotations
@@ -129,7 +129,8 @@ class FDKProblem:
     Attributes (read-only by convention):
 
     * ``w``, ``p``: the decision and parameter symbols (SX); ``objective``, ``constraints``:
-      f and g as SX expressions; ``nlp_function``: ``(w, p) -> (f, g)``;
+      f and g as SX expressions; ``nlp_function``: ``(w, p) -> (f, g)``; ``g_function``;
+      ``jac_g_function``: ``(w, p) -> (g, dg/dw)``; ``jacobian``: ``(w, p, g) -> (dg/dw, dg/dp)``;
     * ``lower``, ``upper``: bounds of ``w``; ``decision_names``, ``decision_units``,
       ``parameter_names``, ``constraint_names``: the layouts;
     * ``free``: mask of the 30 coordinates that are unknowns; ``T``: ``x = T w`` (30 x nw);
@@ -172,12 +173,27 @@ class FDKProblem:
         self.constraint_names = e["equilibrium_names"] + e["rule_names"] + e["sum_names"] + \
             [f"preload_{lv}" for lv in LEVELS][: self.n_compression]
         self._ipopt: dict = {}
+        self._jac_g = None
 
     # ------------------------------------------------------------------ derivatives
+    @property
+    def jac_g_function(self) -> ca.Function:
+        """``(w, p) -> (g, dg/dw)``: IPOPT's own ``nlp_jac_g`` of the first instance (one SX
+        graph, g and its Jacobian sharing subexpressions; derived once, ~5 s)."""
+        if self._jac_g is None:
+            self.ipopt()
+        return self._jac_g
+
     @cached_property
     def jacobian(self) -> ca.Function:
-        """``(w, p, g) -> (dg/dw, dg/dp)``, CasADi's Jacobian of g (derived once, ~5 s)."""
-        return self.g_function.jacobian()
+        """``(w, p, g) -> (dg/dw, dg/dp)``: :attr:`jac_g_function` for the w-block and the
+        p-block derived on its own (~1 s); inlined, so a caller that needs only dg/dw never
+        evaluates dg/dp."""
+        jp = ca.Function("fdk_jac_g_p", [self.w, self.p], [ca.jacobian(self.constraints, self.p)])
+        W, P = ca.MX.sym("w", self.w.numel()), ca.MX.sym("p", self.p.numel())
+        out = ca.MX.sym("out_g", ca.Sparsity(self.constraints.numel(), 1))
+        return ca.Function("jac_fdk_g", [W, P, out], [self.jac_g_function(W, P)[1], jp(W, P)],
+                           ["w", "p", "out_g"], ["jac_g_w", "jac_g_p"], {"always_inline": True})
 
     def constraint_jacobians(self, w, p):
         """``g``, ``dg/dw`` and ``dg/dp`` at a point, as dense arrays."""
@@ -187,16 +203,25 @@ class FDKProblem:
 
     # ------------------------------------------------------------------ IPOPT
     def ipopt(self, warm_start: bool = False, options: dict | None = None) -> ca.Function:
-        """An IPOPT ``nlpsol`` of this problem (cached per settings). All instances call the
-        one Jacobian of :attr:`jacobian`; ``warm_start=True`` sets IPOPT's
-        ``warm_start_init_point`` (start from the given primal and dual point)."""
+        """An IPOPT ``nlpsol`` of this problem (cached per settings); ``warm_start=True`` sets
+        IPOPT's ``warm_start_init_point`` (start from the given primal and dual point).
+
+        The first instance is built on the SX graph and derives the Jacobian of g; every
+        further one (the warm-start settings, other options) calls that same Jacobian through
+        ``custom_jacobian`` instead of deriving it again (milliseconds instead of ~5 s and
+        ~300 MB; its Jacobian calls cost ~10 % more, g being evaluated on its own)."""
         opts = {**IPOPT_OPTIONS, **(options or {})}
         if warm_start:
             opts["ipopt.warm_start_init_point"] = "yes"
         key = repr(sorted(opts.items()))
         if key not in self._ipopt:
             name = "fdk_coupled_warm" if warm_start else "fdk_coupled"
-            self._ipopt[key] = ca.nlpsol(name, "ipopt", self.oracle(), opts)
+            if self._jac_g is None:
+                nlp = {"x": self.w, "p": self.p, "f": self.objective, "g": self.constraints}
+                self._ipopt[key] = ca.nlpsol(name, "ipopt", nlp, {**opts, "expand": True})
+                self._jac_g = self._ipopt[key].get_function("nlp_jac_g")
+            else:
+                self._ipopt[key] = ca.nlpsol(name, "ipopt", self.oracle(), opts)
         return self._ipopt[key]
 
     def oracle(self) -> ca.Function:

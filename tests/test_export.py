@@ -19,17 +19,11 @@ import casadi as ca
 import numpy as np
 import pytest
 
-import lumbarfdk
 from lumbarfdk import export as ex
 from lumbarfdk.fdk import get_equilibrium
 
 CFLAGS = os.environ.get("LUMBARFDK_TEST_CFLAGS", "-O0").split()
 HAVE_CC = shutil.which("gcc") is not None
-
-
-@pytest.fixture(scope="module")
-def model():
-    return lumbarfdk.load_model()
 
 
 @pytest.fixture(scope="module")
@@ -140,14 +134,12 @@ def test_function_names_and_io(exported):
                             "compression_inferior_axis_N", "shear_AP_N", "shear_ML_N"]
 
 
-def test_disc_loads_match_the_solution(exported, model):
+def test_disc_loads_match_the_solution(exported, solutions):
     """The exported disc loads give the solver's reported disc-frame loads at a solved pose."""
     from lumbarfdk.bushing import Stiffness
-    from lumbarfdk.fdk import solve
-    from lumbarfdk.posture import Posture
 
     st = Stiffness.preset("coupled")
-    sol = solve(model, Posture.preset("flexion_45"), st)
+    sol = solutions["flexion_45", "coupled", "coupled"]  # solve(model, flexion_45, coupled), cold
     f = ex.load_exported(exported.path, "disc_loads", "casadi")
     out = [np.asarray(v).ravel() for v in f(sol.x, st.parameter_vector())]
     for arr, key in zip(out[1:5], ("compression_N", "shear_ap_N", "shear_lateral_N", "compression_inferior_axis_N")):

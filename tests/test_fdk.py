@@ -18,18 +18,7 @@ from lumbarfdk.posture import Posture
 CASES = [(p, s) for p in ("flexion_22", "flexion_45") for s in ("coupled", "uncoupled")]
 
 
-@pytest.fixture(scope="module")
-def model():
-    return lumbarfdk.load_model()
-
-
-@pytest.fixture(scope="module")
-def solutions(model):
-    out = {}
-    for posture, stiffness in CASES:
-        for method in ("paper", "coupled"):
-            out[posture, stiffness, method] = solve(model, Posture.preset(posture), Stiffness.preset(stiffness), method=method)
-    return out
+# ``model`` and ``solutions`` (cold solves keyed (posture, stiffness, method)): tests/conftest.py
 
 
 @pytest.mark.parametrize("method", ["paper", "coupled"])

@@ -13,17 +13,11 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-import lumbarfdk
 from lumbarfdk.bushing import Stiffness, StiffnessAsymmetryWarning
 from lumbarfdk.fdk import solve
 from lumbarfdk.model.lumbar_model import GRAVITY
 from lumbarfdk.model.muscle_paths import path_points
 from lumbarfdk.posture import Posture
-
-
-@pytest.fixture(scope="module")
-def model():
-    return lumbarfdk.load_model()
 
 
 @pytest.fixture(scope="module")
@@ -209,7 +203,7 @@ def test_cli_solve_exit_status_when_not_converged():
     assert main(["solve", "--posture", "upright", "--hand-load", "30", "--json"]) == NOT_CONVERGED_EXIT == 3
 
 
-def test_zero_bend_keeps_the_sweep_formulation(model):
+def test_zero_bend_keeps_the_sweep_formulation(model, solutions):
     """A lateral-bend sweep through exactly 0 keeps rx as a rule axis at 0 (zero angles, RatioT
     undetermined) and the results are continuous with the held-axis answer."""
     from lumbarfdk.experiments.runner import plan
@@ -220,7 +214,7 @@ def test_zero_bend_keeps_the_sweep_formulation(model):
     pl = plan(exp)
     assert {tuple(n.spec["formulation"]["axes"]) for n in pl.nodes.values()} == {("rz", "rx")}
     zero = solve(model, Posture.preset("flexion_22"), Stiffness.preset("coupled"), axes=("rz", "rx"))
-    held = solve(model, Posture.preset("flexion_22"), Stiffness.preset("coupled"))
+    held = solutions["flexion_22", "coupled", "coupled"]  # solve(model, flexion_22, coupled), cold
     assert zero.converged and zero.ratio_t["rx"] is None
     assert max(abs(v) for v in zero.lateral_bend_deg.values()) < 1e-9
     assert zero.compression_N["L4-L5"] == pytest.approx(held.compression_N["L4-L5"], abs=1e-3)
@@ -239,9 +233,9 @@ def test_min_effort_lets_people_stand_holding_5kg(model):
     assert float(np.sum(free.activations ** 2)) < float(np.sum(ratio.activations ** 2))
 
 
-def test_balanced_t12l1_carries_no_moment(model):
+def test_balanced_t12l1_carries_no_moment(model, solutions):
     sol = solve(model, Posture.preset("flexion_22"), Stiffness.preset("coupled"), t12l1="balanced")
-    locked = solve(model, Posture.preset("flexion_22"), Stiffness.preset("coupled"))
+    locked = solutions["flexion_22", "coupled", "coupled"]  # solve(model, flexion_22, coupled), cold
     assert sol.converged
     r = sol.t12l1_reaction
     assert max(abs(v) for v in r["moment_Nm"].values()) < 1e-2

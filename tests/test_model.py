@@ -12,11 +12,6 @@ MJ_TO_OURS = MYOTORSO_HINGES  # MuJoCo hinge -> our coordinate
 
 
 @pytest.fixture(scope="module")
-def model():
-    return lumbarfdk.load_model()
-
-
-@pytest.fixture(scope="module")
 def source_model():
     return lumbarfdk.load_model(scaled=False, symmetric_muscles=False)
 

@@ -22,7 +22,6 @@ import os
 import numpy as np
 import pytest
 
-import lumbarfdk
 from lumbarfdk.bushing import Stiffness
 from lumbarfdk.fdk import get_equilibrium
 from lumbarfdk.fdk.coupled import CoupledSolver
@@ -35,11 +34,6 @@ SUBSET = [("k33", "L4-L5"), ("k44", "L4-L5"), ("k55", "L4-L5"), ("k33", "L2-L3")
 FLOOR_SI = {"N": 1e-6, "m": 1e-9, "rad": 1e-8}
 POSTURE_FIELDS = {"l1s1_flexion": "l1s1_flexion_deg", "t12l1_flexion": "t12l1_flexion_deg",
                   "hip_flexion": "hip_flexion_deg", "iap": "iap_N", "hand_load": "hand_load_kg"}
-
-
-@pytest.fixture(scope="module")
-def model():
-    return lumbarfdk.load_model()
 
 
 @pytest.fixture(scope="module")

@@ -17,15 +17,11 @@ def run(*args):
 
 
 @pytest.fixture(scope="module")
-def solved():
-    import lumbarfdk
-    from lumbarfdk.bushing import Stiffness
-    from lumbarfdk.fdk import solve
+def solved(model, solutions):
     from lumbarfdk.posture import Posture
 
-    model = lumbarfdk.load_model()
     posture = Posture.preset("flexion_22")
-    sol = solve(model, posture, Stiffness.preset("coupled"), method="coupled")
+    sol = solutions["flexion_22", "coupled", "coupled"]  # the cold coupled solve (tests/conftest.py)
     assert sol.converged
     return model, posture, sol
 

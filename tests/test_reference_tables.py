@@ -15,9 +15,13 @@ model or solver moves the plotted values by far more (the smallest plotted effec
 ~1e-3 mm). Identifying columns (case, sweep, index, swept, base point, status, converged,
 cycle) must be equal.
 
-The reproduction runs ONCE for the module (a few minutes).
+The reproduction runs ONCE for the module (a few minutes). On a pytest-xdist worker it runs
+with ``--jobs 1`` (serial, in the one child process): the other worker has the other core, and a
+pool of two would build the model and every NLP twice. The tables are bit-identical either way
+(the executors give identical results point for point; tests/test_experiments.py checks it).
 """
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -34,7 +38,8 @@ REL, ABS = 1e-6, 1e-6
 @pytest.fixture(scope="module")
 def reproduced(tmp_path_factory):
     out = tmp_path_factory.mktemp("reproduce")
-    run = subprocess.run([sys.executable, "-m", "lumbarfdk.cli", "reproduce", "--out", str(out), "--quiet"],
+    jobs = ["--jobs", "1"] if os.environ.get("PYTEST_XDIST_WORKER") else []  # see the module docstring
+    run = subprocess.run([sys.executable, "-m", "lumbarfdk.cli", "reproduce", "--out", str(out), "--quiet", *jobs],
                          capture_output=True, text=True, cwd=ROOT, timeout=1800)
     assert run.returncode == 0, run.stderr[-2000:]
     return out

@@ -1,14 +1,35 @@
-"""The command line: real solves, and one clear message (no traceback) for every bad input."""
+"""The command line: real solves, and one clear message (no traceback) for every bad input.
+
+Commands that solve with the coupled method run in this process (``in_process``: ``cli.main``
+with the process's file descriptors 1 and 2 captured, so C-level output counts too), reusing
+the NLPs this process has built; every bad input, ``info`` and the paper-method solve run as
+``python -m lumbarfdk.cli`` in a child process (``run``).
+"""
 
 import json
 import subprocess
 import sys
+from types import SimpleNamespace
 
 import pytest
 
 
 def run(*args, cwd=None):
     return subprocess.run([sys.executable, "-m", "lumbarfdk.cli", *args], capture_output=True, text=True, cwd=cwd, timeout=600)
+
+
+@pytest.fixture
+def in_process(capfd):
+    """``in_process(*args)``: ``lumbarfdk.cli.main(args)`` here, as ``run`` reports a child process."""
+    from lumbarfdk.cli import main
+
+    def call(*args):
+        capfd.readouterr()
+        code = main(list(args))
+        out, err = capfd.readouterr()
+        return SimpleNamespace(returncode=code, stdout=out, stderr=err)
+
+    return call
 
 
 def test_info_lists_bodies_coordinates_and_muscle_groups():
@@ -18,8 +39,8 @@ def test_info_lists_bodies_coordinates_and_muscle_groups():
         assert text in out.stdout
 
 
-def test_solve_json_has_the_documented_fields():
-    out = run("solve", "--posture", "flexion_22", "--stiffness", "uncoupled", "--method", "coupled", "--json")
+def test_solve_json_has_the_documented_fields(in_process):
+    out = in_process("solve", "--posture", "flexion_22", "--stiffness", "uncoupled", "--method", "coupled", "--json")
     assert out.returncode == 0, out.stderr
     sol = json.loads(out.stdout)
     for key in ("method", "stiffness", "posture", "converged", "levels", "flexion_deg",
@@ -36,8 +57,8 @@ def test_solve_json_has_the_documented_fields():
     assert "psoas" in sol["forces_N"]["by_group"] and len(sol["activations"]["by_name"]) == 210
 
 
-def test_user_posture_flags():
-    out = run("solve", "--posture", "upright", "--l1s1-flexion", "10", "--iap", "50", "--hand-load", "2",
+def test_user_posture_flags(in_process):
+    out = in_process("solve", "--posture", "upright", "--l1s1-flexion", "10", "--iap", "50", "--hand-load", "2",
               "--stiffness", "uncoupled", "--json")
     assert out.returncode == 0, out.stderr
     sol = json.loads(out.stdout)
@@ -45,8 +66,8 @@ def test_user_posture_flags():
     assert sum(sol["flexion_deg"].values()) == pytest.approx(10.0, abs=1e-9)
 
 
-def test_lateral_bend_posture_uses_the_rule_per_axis():
-    out = run("solve", "--posture", "upright", "--lateral-bend", "8", "--stiffness", "uncoupled", "--json")
+def test_lateral_bend_posture_uses_the_rule_per_axis(in_process):
+    out = in_process("solve", "--posture", "upright", "--lateral-bend", "8", "--stiffness", "uncoupled", "--json")
     assert out.returncode == 0, out.stderr
     sol = json.loads(out.stdout)
     assert sol["converged"], sol["message"]
@@ -93,8 +114,8 @@ def test_bad_stiffness_files(tmp_path, content, needle):
     assert needle.lower() in out.stderr.lower()
 
 
-def test_plot_model_writes_a_picture(tmp_path):
-    out = run("plot-model", "--posture", "flexion_45", "--out", str(tmp_path / "m.png"))
+def test_plot_model_writes_a_picture(tmp_path, in_process):
+    out = in_process("plot-model", "--posture", "flexion_45", "--out", str(tmp_path / "m.png"))
     assert out.returncode == 0, out.stderr
     data = (tmp_path / "m.png").read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 50_000

@@ -10,9 +10,9 @@ translations and activations are apart.
     python benchmarks/bench_opensim.py [--posture flexion_22] [--stiffness coupled] [--repeat 3]
 
 Needs ``pip install 'lumbarfdk[opensim]'``. Our loop is timed ``--repeat`` times (best
-reported); the OpenSim loop once (about 160 s at the oracle's default control scale 10, which
-keeps activations within 1e-4 of ours in the cycles where criterion 1e-6 succeeds; about 40 s
-with ``control_scale=1``).
+reported); the OpenSim loop once (about 160 s measured at control scale 10, which kept
+activations within 1e-4 of ours in the cycles where criterion 1e-6 succeeded; about 40 s with
+``control_scale=1``; the oracle's default is now 20).
 """
 
 from __future__ import annotations

@@ -40,7 +40,7 @@ def setting():
     model = lumbarfdk.load_model()
     K = Stiffness.preset("coupled")
     eq = get_equilibrium(model)
-    with OpenSimStaticOptimization(model, K) as oracle:  # control scale 10; convergence 1e-6, else 1e-5, 1e-4
+    with OpenSimStaticOptimization(model, K) as oracle:  # control scale 20; convergence 1e-6, else 1e-5, 1e-4
         yield model, K, eq, PaperSolver(eq), oracle
 
 
@@ -61,8 +61,9 @@ def test_static_optimization_equals_opensim(setting, name):
     tolerances (the convergence criterion, absolute in control units; no other setting is
     exposed) let it: with our controls (activations) it lands 1.9e-4, 1.5e-4, 6.7e-5 away at
     criterion 1e-7 and fails below. The oracle therefore hands it the same problem in controls
-    ten times ours (``control_scale`` = 10: forces and minimizer unchanged): measured at
-    criterion 1e-6, activations 4.6e-5 (upright), 2.1e-5 (22 deg), 2.1e-5 (45 deg) from ours."""
+    20 times ours (``control_scale`` = 20: forces and minimizer unchanged): measured,
+    activations 2.5e-5 (upright), 1.1e-5 (22 deg), 3.5e-5 (45 deg, OpenSim succeeding at
+    criterion 1e-5) from ours."""
     model, K, eq, paper, oracle = setting
     posture = Posture.preset(name)
     sol = solve(model, posture, K)
@@ -71,9 +72,9 @@ def test_static_optimization_equals_opensim(setting, name):
     a, f_act, reserve, ok = paper.static_optimization(sol.x, k, p, free)
     ao, f_act_o, reserve_o, ok_o = oracle(sol.x, k, p, free)
     assert ok and ok_o, oracle.last["failed"]
-    assert oracle.last["convergence"] == 1e-6  # OpenSim succeeds at the ladder's tightest setting here
+    assert oracle.last["convergence"] <= 1e-5  # OpenSim succeeds at one of the ladder's two tightest settings
 
-    # activations: measured max difference 4.6e-5 (upright), 2.1e-5 (22 deg), 2.1e-5 (45 deg)
+    # activations: measured max difference 2.5e-5 (upright), 1.1e-5 (22 deg), 3.5e-5 (45 deg)
     assert np.abs(a - ao).max() < 1e-4
     assert a.max() > 0.05  # a real load
     # total muscle force: ours a*Fmax*FL(l); OpenSim's own actuator forces (its ForceReporter)
@@ -129,7 +130,8 @@ def _loop(setting):
 @needs_slow
 def test_paper_loop_with_opensim_static_optimization(setting):
     """The paper's nested loop (22 deg, coupled) with OpenSim's StaticOptimization in each
-    cycle, as the paper's MATLAB did, against ours. Measured (control scale 10): 27 cycles
+    cycle, as the paper's MATLAB did, against ours. Measured (control scale 10, before the
+    muscle-parameter correction; not re-run at today's default 20): 27 cycles
     both; coordinates 4e-10 (m or rad) apart; per-cycle largest actuator force within 2.8e-5 N
     (median 3.6e-6 N); OpenSim succeeded at convergence 1e-6 in 20 of the 27 cycles and
     needed 1e-5 in the other 7, where activations are up to 1.7e-4 from ours (1.4e-4 at the

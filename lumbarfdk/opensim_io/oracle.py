@@ -63,7 +63,7 @@ class OpenSimStaticOptimization:
     a sequence tried in order until OpenSim reports success (default ``CONVERGENCE``: 1e-6,
     then 1e-5, 1e-4; OpenSim's own default is 1e-4); ``max_iterations``:
     ``optimizer_max_iterations`` (OpenSim's default 100); ``control_scale``: OpenSim solves
-    the same problem in controls this many times ours (default ``CONTROL_SCALE`` = 10; see
+    the same problem in controls this many times ours (default ``CONTROL_SCALE`` = 20; see
     below). ``self.last`` is OpenSim's full answer to the last call (``convergence`` used,
     ``tried``, ``muscle_forces`` from its ForceReporter, its performance line, whose
     objective is ``control_scale**2`` times ours). Use as a context manager, or call
@@ -76,16 +76,17 @@ class OpenSimStaticOptimization:
     (activations in [0, 1]) it stops 1.9e-4 (upright), 1.5e-4 (22 deg) and 6.7e-5 (45 deg)
     from the exact QP optimum at 1e-7 and reports OPTIMIZATION FAILED at 1e-8 (22 deg) or
     1e-10; its point also leaves up to 2.5e-5 N*m of our equilibrium unbalanced. Writing the
-    same problem in controls ten times larger (muscles' max_isometric_force / 10 with controls
-    in [0, 10], actuator and reserve optimal forces / 10; the forces and the minimizer are
-    unchanged) makes the same tolerances bind ten times tighter on the activations: at 1e-6
-    it succeeds at all three postures within 4.6e-5, 2.1e-5, 2.1e-5 (measured, OpenSim 4.6).
-    Scale 3 at 1e-7: 6.5e-5, 2.3e-5, 2.3e-5; scale 30 at 1e-6: 1.9e-5, 7.1e-6, 7.1e-6 but
-    about twice the time; scale 100 fails.
+    same problem in controls ``s`` times larger (muscles' max_isometric_force / s with controls
+    in [0, s], actuator and reserve optimal forces / s; the forces and the minimizer are
+    unchanged) makes the same tolerances bind s times tighter on the activations. Measured
+    (OpenSim 4.6) with the corrected muscle parameters, upright / 22 deg / 45 deg: scale 20
+    (default) 2.5e-5 / 1.1e-5 / 3.5e-5 (45 deg at criterion 1e-5, the others at 1e-6); scale 10
+    2.1e-5 / 2.2e-4 / 2.1e-5 (22 deg succeeds only at 1e-5: too far); scale 30 2.2e-5 /
+    1.9e-5 / 2.2e-5 in more time; scale 100 fails.
     """
 
     CONVERGENCE = (1e-6, 1e-5, 1e-4)
-    CONTROL_SCALE = 10.0
+    CONTROL_SCALE = 20.0
 
     def __init__(self, model, stiffness, convergence=CONVERGENCE, max_iterations: int = 2000,
                  control_scale: float | None = None):

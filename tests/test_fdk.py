@@ -201,3 +201,29 @@ def test_loads_the_muscles_cannot_carry_are_reported_with_the_shortfall(model, m
     # Extension torque (+rz) missing at every level.
     assert {f"{lv}_rz" for lv in fm.LEVELS} <= set(sol.shortfall)
     assert all(sol.shortfall[f"{lv}_rz"] > 10 for lv in fm.LEVELS)
+
+
+def test_problem_layouts_and_the_shared_jacobian_against_finite_differences(model):
+    """FDKProblem's layouts cover its vectors, and the Jacobian every further IPOPT instance
+    calls (the warm-start one, through custom_jacobian) equals central finite differences of g."""
+    from lumbarfdk.fdk import solver
+    from lumbarfdk.posture import Posture
+
+    prob = solver(model, "coupled").problem()
+    assert len(prob.decision_names) == len(prob.decision_units) == prob.w.numel() == prob.lower.size
+    assert len(prob.parameter_names) == prob.p.numel()
+    assert len(prob.constraint_names) == prob.constraints.numel()
+    assert prob.decision_names[prob.n_free] == model.muscle_names[0] and prob.decision_names[-1] == "ratio_t_rz"
+    posture = Posture.preset("flexion_22")
+    p = prob.parameter_vector(Stiffness.preset("coupled"), posture)
+    rng = np.random.default_rng(11)
+    w = prob.initial_guess(posture) + np.concatenate([rng.normal(0, 0.01, prob.n_free), rng.uniform(0, 0.3, prob.n_muscles),
+                                                      [0.05]])
+    jac = prob.ipopt(warm_start=True).get_function("nlp_jac_g")
+    J = np.asarray(ca.DM(jac(w, p)[1]).full())
+    g = lambda v: np.asarray(prob.g_function(v, p)).ravel()
+    h = 1e-6
+    for _ in range(3):
+        v = rng.normal(size=w.size)
+        fd = (g(w + h * v) - g(w - h * v)) / (2 * h)
+        assert np.max(np.abs(J @ v - fd)) < 1e-5 * max(1.0, np.max(np.abs(fd)))

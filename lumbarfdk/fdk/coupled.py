@@ -54,7 +54,6 @@ class CoupledSolver:
     def __init__(self, equilibrium: Equilibrium, ipopt_options: dict | None = None):
         self.eq = equilibrium
         self.model = equilibrium.model
-        self._problems: dict = {}
         self._warm: dict = {}
         self.ipopt_options = ipopt_options or {}
 
@@ -64,15 +63,13 @@ class CoupledSolver:
         equilibrium shares them (a fresh solver, or the fixed-point solver's start, builds
         nothing again)."""
         key = (tuple(axes), rule, t12l1, preload_key(stiffness))
-        if key not in self._problems:
-            shared = _PROBLEMS.setdefault(id(self.eq), (self.eq, {}))
-            if shared[0] is not self.eq:  # a new equilibrium at a recycled id
-                shared = _PROBLEMS[id(self.eq)] = (self.eq, {})
-            if key not in shared[1]:
-                blocks = stiffness.preload_blocks if key[3] else None
-                shared[1][key] = FDKProblem(self.eq, key[:3], blocks)
-            self._problems[key] = shared[1][key]
-        return self._problems[key]
+        entry = _PROBLEMS.get(id(self.eq))
+        if entry is None or entry[0] is not self.eq:  # first use, or a new equilibrium at a recycled id
+            entry = _PROBLEMS[id(self.eq)] = (self.eq, {})
+        problems = entry[1]
+        if key not in problems:
+            problems[key] = FDKProblem(self.eq, key[:3], stiffness.preload_blocks if key[3] else None)
+        return problems[key]
 
     # ---------------------------------------------------------------- warm starts (public)
     def get_warm_state(self, posture, formulation: fm.Formulation = fm.Formulation(), stiffness=None) -> dict | None:

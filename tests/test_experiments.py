@@ -1,6 +1,6 @@
 """Experiments: config schema, plans, executors (serial, process pool, dask), resume, CLI errors.
 
-Kept light for a 2-core CI machine: one 3-point sweep (coupled method) is solved in this
+Kept light for a 2-core CI machine: one 4-point sweep (coupled method) is solved in this
 process (the model and the NLP are built once per process), once on a 2-process pool, once
 on an in-process dask LocalCluster, and once in a subprocess that crashes after its first
 point and is then resumed.
@@ -23,11 +23,11 @@ from lumbarfdk.experiments.schema import ConfigError, load_experiment, validate_
 REPO = Path(__file__).resolve().parents[1]
 SMALL = {
     "name": "small",
-    "title": "3-point test sweep",
+    "title": "4-point test sweep",
     "method": "coupled",
     "posture": "flexion_22",
     "stiffness": "coupled",
-    "sweeps": [{"label": "k33", "parameters": {"stiffness.L4-L5.k33": [301.0, 849.0]}}],  # + the base, 575
+    "sweeps": [{"label": "k33", "parameters": {"stiffness.L4-L5.k33": [301.0, 849.0, 1123.0]}}],  # + the base, 575
     "figure": {"kind": "sweep", "outputs": ["L4-L5_compression_N", "L4-L5_flexion_deg"]},
 }
 
@@ -169,7 +169,7 @@ def _last_error(tmp_path, cfg, capsys):
 # =========================================================================== solving
 @pytest.fixture(scope="module")
 def small(tmp_path_factory):
-    """The 3-point sweep solved serially in this process: (config path, result, CSV text)."""
+    """The 4-point sweep solved serially in this process: (config path, result, CSV text)."""
     d = tmp_path_factory.mktemp("small")
     cfg = _write(d / "small.yaml", SMALL)
     res = runner.run(cfg, d / "serial", executor="serial", progress=False)
@@ -178,25 +178,28 @@ def small(tmp_path_factory):
 
 def test_serial_sweep_table(small):
     cfg, res, text = small
-    assert res.stats.computed == 3 and res.stats.failed == 0
+    assert res.stats.computed == 4 and res.stats.failed == 0
     rows = runner.read_csv(res.csv)
-    assert [float(r["L4-L5_k33_Nm_per_rad"]) for r in rows] == [301.0, 575.0, 849.0]
-    assert [r["base_point"] for r in rows] == ["false", "true", "false"]
+    assert [float(r["L4-L5_k33_Nm_per_rad"]) for r in rows] == [301.0, 575.0, 849.0, 1123.0]
+    assert [r["base_point"] for r in rows] == ["false", "true", "false", "false"]
     for col in ("L4-L5_compression_N", "L4-L5_flexion_deg", "L4-L5_AP_mm", "L4-L5_SI_mm", "ratio_t_rz",
                 "l1s1_flexion_deg", "L4-L5_k44_kN_per_m", "passive_muscle_force", "status"):
         assert col in rows[0], col
-    # warm starts: the base point cold, its neighbours from it
+    # warm starts: the base point cold, its neighbours from it, the next one up from the secant
+    # step through the two before it (lumbarfdk.fdk.predictor)
     recs = {r["point_id"]: json.loads((res.out / "points" / f"{r['point_id']}.json").read_text()) for r in rows}
-    assert [recs[r["point_id"]]["warm_started"] for r in rows] == [True, False, True]
+    assert [recs[r["point_id"]]["warm_started"] for r in rows] == [True, False, True, True]
+    assert [recs[r["point_id"]]["start"] for r in rows] == ["previous solution", "cold", "previous solution",
+                                                              "secant step"]
     record = json.loads(res.record.read_text())
-    assert record["config_hash"] and record["environment"]["casadi"] and record["timings"]["points_computed"] == 3
+    assert record["config_hash"] and record["environment"]["casadi"] and record["timings"]["points_computed"] == 4
     assert {p.suffix for p in res.figures} == {".png", ".pdf"} and all(p.stat().st_size > 0 for p in res.figures)
 
 
 def test_process_pool_gives_the_same_table(small, tmp_path):
     cfg, _, text = small
     res = runner.run(cfg, tmp_path / "pool", executor="process", jobs=2, progress=False, figure=False)
-    assert res.stats.computed == 3
+    assert res.stats.computed == 4
     assert res.csv.read_text() == text
 
 
@@ -212,7 +215,7 @@ def test_dask_gives_the_same_table(small, tmp_path):
     assert code == 0
     assert (tmp_path / "dask" / "small.csv").read_text() == text
     record = json.loads((tmp_path / "dask" / "small.json").read_text())
-    assert record["executor"]["kind"] == "dask" and record["timings"]["points_computed"] == 3
+    assert record["executor"]["kind"] == "dask" and record["timings"]["points_computed"] == 4
 
 
 def test_point_result_does_not_depend_on_solve_history(small):
@@ -248,7 +251,7 @@ def test_crash_then_resume_recomputes_nothing_finished(small, tmp_path):
     with pytest.raises(ConfigError, match="--resume"):  # no silent mixing with the earlier run
         runner.run(cfg, out, executor="serial", progress=False)
     res = runner.run(cfg, out, executor="serial", resume=True, progress=False, figure=False)
-    assert (res.stats.reused, res.stats.computed) == (1, 2)
+    assert (res.stats.reused, res.stats.computed) == (1, 3)
     assert {p.name: p.stat().st_mtime_ns for p in points} == before
     assert res.csv.read_text() == text
 
@@ -267,6 +270,8 @@ def test_failed_point_is_recorded_and_the_sweep_goes_on(small, tmp_path, monkeyp
     monkeypatch.setattr(fdk, "solve", flaky)
     res = runner.run(cfg, tmp_path / "flaky", executor="serial", progress=False)
     rows = runner.read_csv(res.csv)
-    assert [r["status"] for r in rows] == ["ok", "ok", "failed"]
+    assert [r["status"] for r in rows] == ["ok", "ok", "failed", "ok"]
+    after = json.loads((res.out / "points" / f"{rows[3]['point_id']}.json").read_text())
+    assert after["start"] == "cold"  # its predecessor failed
     assert "simulated solver crash" in rows[2]["reason"] and rows[2]["L4-L5_compression_N"] == ""
     assert res.stats.failed == 1 and res.figures  # the figure is drawn without the failed point

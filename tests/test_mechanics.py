@@ -197,6 +197,35 @@ def test_failed_solve_never_seeds_the_next(model):
     assert s.get_warm_state(upright, Formulation()) == state  # still the converged one
 
 
+def test_sweep_step_starts_from_the_secant_and_reaches_the_cold_solution(model):
+    """Warm-chained flexion steps 15, 15.5, 16 deg: the third starts from the secant step through
+    the two before it (lumbarfdk.fdk.predictor), takes fewer IPOPT iterations than from the last
+    solution alone (8 -> 5 here), and reaches the solution of a cold solve."""
+    from lumbarfdk.fdk import get_equilibrium
+    from lumbarfdk.fdk.coupled import CoupledSolver
+
+    s, stiffness = CoupledSolver(get_equilibrium(model)), Stiffness.preset("coupled")
+    steps = [Posture.preset("flexion_22").with_values(l1s1_flexion_deg=d) for d in (15.0, 15.5, 16.0)]
+    assert s.solve(steps[0], stiffness).converged and s.solve(steps[1], stiffness, warm_start=True).converged
+    state = s.get_warm_state(steps[1])
+    assert "previous" in state and s.last_start == "previous solution"
+    secant = s.solve(steps[2], stiffness, warm_start=True)
+    assert s.last_start == "secant step"
+    state.pop("previous")
+    s.set_warm_state(steps[2], state)
+    previous = s.solve(steps[2], stiffness, warm_start=True)
+    assert s.last_start == "previous solution"
+    cold = CoupledSolver(get_equilibrium(model)).solve(steps[2], stiffness)
+    assert secant.converged and previous.converged and cold.converged
+    assert secant.iterations < previous.iterations
+    np.testing.assert_allclose(secant.x, cold.x, rtol=0, atol=1e-7)
+    for level in ("L1-L2", "L4-L5", "L5-S1"):
+        assert secant.compression_N[level] == pytest.approx(cold.compression_N[level], rel=1e-6)
+    # Two muscles here are on the verge of their zero bound (activation and multiplier both
+    # ~1e-5): an interior point resolves such a pair only to ~sqrt(mu) ~ 1e-5, whatever the start.
+    np.testing.assert_allclose(secant.activations, cold.activations, rtol=0, atol=2e-5)
+
+
 def test_cli_solve_exit_status_when_not_converged():
     from lumbarfdk.cli import NOT_CONVERGED_EXIT, main
 

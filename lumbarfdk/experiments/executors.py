@@ -145,6 +145,13 @@ def set_warm_state(solver, posture, state: dict, formulation) -> None:
         solver.set_warm_state(posture, state, formulation)
 
 
+def start_of(solver) -> str | None:
+    """Where the solver's last solve started: ``cold``, ``previous solution`` or ``secant step``
+    (the sweep predictor, :mod:`lumbarfdk.fdk.predictor`); None for the ``paper`` loop."""
+    coupled = getattr(solver, "coupled", solver)  # the fixed-point solver starts from a coupled solve
+    return getattr(coupled, "last_start", None)
+
+
 def reset_history(solver) -> None:
     """Forget what earlier solves left in the solver (beyond the warm start we hand it), so a
     point's result does not depend on which points its process solved before. The ``paper``
@@ -206,6 +213,7 @@ def run_point(payload) -> dict:
                 "solution": d,
                 "warm_state": get_warm_state(s, posture, formulation) if (ok and method in WARM_START_METHODS) else None,
                 "warm_started": use_warm,
+                "start": start_of(s),
             }
         except Exception as exc:  # recorded, the sweep goes on
             rec = {"status": "failed", "reason": f"{type(exc).__name__}: {exc}", "solution": None,

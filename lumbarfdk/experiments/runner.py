@@ -16,9 +16,12 @@ reuse each other's points when run together (``lumbarfdk reproduce``).
 neighbour's solution: a single-parameter sweep starts cold at the base value and walks up
 and down from it; a grid walks each line of its last parameter, each line's first point
 starting from the previous line's first point. The warm-start state (primal and dual
-solution of the coupled NLP) is stored in the predecessor's point file and handed to the
-worker with the task, so a point gives bit-identical results whichever process or machine
-solves it, and after a ``--resume``. A point whose predecessor failed starts cold.
+solution of the coupled NLP, with the state its own solve started from) is stored in the
+predecessor's point file and handed to the worker with the task, so a point gives
+bit-identical results whichever process or machine solves it, and after a ``--resume``. From
+the second step along a line on, the solver starts from the secant step through the last two
+solutions (:mod:`lumbarfdk.fdk.predictor`; the record's ``start`` says which start was used).
+A point whose predecessor failed starts cold.
 """
 
 from __future__ import annotations

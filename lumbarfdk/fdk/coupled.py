@@ -37,6 +37,7 @@ import numpy as np
 
 from lumbarfdk.fdk import formulation as fm
 from lumbarfdk.fdk.equilibrium import Equilibrium
+from lumbarfdk.fdk.predictor import secant_start
 from lumbarfdk.fdk.problem import FDKProblem
 from lumbarfdk.fdk.solution import Solution
 
@@ -46,10 +47,14 @@ _PROBLEMS: dict = {}  # id(equilibrium) -> (equilibrium, {formulation key: FDKPr
 class CoupledSolver:
     """Solves many postures and stiffnesses on one :class:`FDKProblem` per formulation key
     (rule axes, rule, T12-L1 mode, preload blocks). Warm starts are explicit:
-    ``warm_start=True`` starts from the last converged solution of the same formulation; a
-    failed solve never seeds the next one."""
+    ``warm_start=True`` starts from the last converged solution of the same formulation, or,
+    when the last two warm-chained solutions and this point lie on one line in parameter space
+    (a sweep), from the secant step through them (:mod:`lumbarfdk.fdk.predictor`). A cold solve
+    starts that chain afresh; a failed solve never seeds the next one. ``last_start`` says which
+    start the last solve used (``cold``, ``previous solution``, ``secant step``)."""
 
     method = "coupled"
+    last_start = "cold"
 
     def __init__(self, equilibrium: Equilibrium, ipopt_options: dict | None = None):
         self.eq = equilibrium
@@ -73,9 +78,16 @@ class CoupledSolver:
 
     # ---------------------------------------------------------------- warm starts (public)
     def get_warm_state(self, posture, formulation: fm.Formulation = fm.Formulation(), stiffness=None) -> dict | None:
-        """The last converged primal/dual solution of this posture's problem (lists), or None."""
-        warm = self._warm.get(formulation.key(posture) + (preload_key(stiffness),))
-        return None if warm is None else {k: np.asarray(v, dtype=float).ravel().tolist() for k, v in warm.items()}
+        """The last converged primal/dual solution of this posture's problem and its parameter
+        vector (lists ``x``, ``lam_g``, ``lam_x``, ``p``), with the one converged before it in the
+        same warm chain under ``previous`` (for the secant predictor), or None."""
+        chain = self._warm.get(formulation.key(posture) + (preload_key(stiffness),))
+        if not chain:
+            return None
+        state = _as_lists(chain[-1])
+        if len(chain) == 2:
+            state["previous"] = _as_lists(chain[0])
+        return state
 
     def set_warm_state(self, posture, state: dict | None, formulation: fm.Formulation = fm.Formulation(),
                        stiffness=None) -> None:
@@ -83,8 +95,11 @@ class CoupledSolver:
         key = formulation.key(posture) + (preload_key(stiffness),)
         if state is None:
             self._warm.pop(key, None)
-        else:
-            self._warm[key] = {k: ca.DM(v) for k, v in state.items()}
+            return
+        last = {k: np.asarray(v, dtype=float).ravel() for k, v in state.items() if k != "previous"}
+        previous = state.get("previous")
+        chain = [{k: np.asarray(v, dtype=float).ravel() for k, v in previous.items()}] if previous else []
+        self._warm[key] = chain + [last]
 
     # ---------------------------------------------------------------- solving
     def solve(self, posture, stiffness, warm_start=False, x0=None, formulation: fm.Formulation | None = None) -> Solution:
@@ -94,12 +109,15 @@ class CoupledSolver:
         prob = self.problem(*key[:3], stiffness=stiffness)
         self._check_targets(fm.targets(posture, axes), axes)
         params = prob.parameter_vector(stiffness, posture)
-        warm = self._warm.get(key) if warm_start else None
-        if warm is not None:
-            args = dict(x0=warm["x"], lam_g0=warm["lam_g"], lam_x0=warm["lam_x"])
+        chain = self._warm.get(key, []) if warm_start else []
+        start = secant_start(*chain, params, prob.lower, prob.upper) if len(chain) == 2 else None
+        self.last_start = "secant step" if start is not None else "previous solution" if chain else "cold"
+        start = start if start is not None else (chain[-1] if chain else None)
+        if start is not None:
+            args = dict(x0=start["x"], lam_g0=start["lam_g"], lam_x0=start["lam_x"])
         else:
             args = dict(x0=prob.initial_guess(posture, x0))
-        solver = prob.ipopt(warm_start=warm is not None, options=self.ipopt_options)
+        solver = prob.ipopt(warm_start=start is not None, options=self.ipopt_options)
         t0 = time.perf_counter()
         sol = solver(p=params, lbx=prob.lower, ubx=prob.upper, lbg=0.0, ubg=0.0, **args)
         elapsed = time.perf_counter() - t0
@@ -116,8 +134,9 @@ class CoupledSolver:
             bool(stats["success"]), stats["return_status"], int(stats["iter_count"]), elapsed, shortfall=shortfall,
             formulation=formulation, axes=axes,
         )
-        if result.converged:  # a failed solve never seeds the next one
-            self._warm[key] = dict(x=sol["x"], lam_g=sol["lam_g"], lam_x=sol["lam_x"])
+        if result.converged:  # a failed solve never seeds the next one; a cold one starts a new chain
+            new = {k: np.asarray(sol[k], dtype=float).ravel() for k in ("x", "lam_g", "lam_x")}
+            self._warm[key] = chain[-1:] + [dict(new, p=np.asarray(params, dtype=float))]
         return result
 
     def shortfall(self, posture, stiffness, x, axes) -> dict:
@@ -142,6 +161,10 @@ class CoupledSolver:
                     f"posture total {ax} = {np.degrees(t):.2f} deg is outside the model's range of motion "
                     f"[{np.degrees(lo[idx].sum()):.1f}, {np.degrees(hi[idx].sum()):.1f}] deg (sum of the level limits)"
                 )
+
+
+def _as_lists(state: dict) -> dict:
+    return {k: np.asarray(v, dtype=float).ravel().tolist() for k, v in state.items()}
 
 
 def preload_key(stiffness) -> str | None:

@@ -38,7 +38,20 @@ def run(label: str, out: Path, extra: list[str], only: str | None) -> dict:
     solve = t["per_point_solve_s"]
     return {"label": label, "wall_s": wall, "points": t["points_computed"], "failed": t["points_failed"],
             "solve_mean_s": solve.get("mean", float("nan")), "solve_sum_s": solve.get("sum", float("nan")),
-            "workers": rec["executor"].get("workers"), "tables": _tables(out)}
+            "workers": rec["executor"].get("workers"), "tables": _tables(out), **_iterations(out)}
+
+
+def _iterations(out: Path) -> dict:
+    """IPOPT iterations of the points solved by an NLP method (machine-independent, unlike
+    times), grouped by how each began (``start`` of the point records: cold, previous
+    solution, secant step; the ``paper`` loop's points have none and are left out)."""
+    by_start: dict = {}
+    for p in (out / "points").glob("*.json"):
+        point = json.loads(p.read_text())
+        start = point.get("start", "previous solution" if point.get("warm_started") else "cold")
+        if point.get("solution") and start is not None and point["spec"]["method"] != "paper":
+            by_start.setdefault(str(start), []).append(int(point["solution"]["iterations"]))
+    return {"iterations": by_start}
 
 
 def _tables(out: Path) -> dict:
@@ -102,6 +115,9 @@ def main(argv=None) -> int:
     for r in results:
         print(f"{r['label']:<34s} {r['workers'] or '-':>7} {r['points']:>7d} {r['wall_s']:9.1f} "
               f"{r['wall_s'] / max(r['points'], 1):15.3f} {r['solve_mean_s']:16.3f} {base['wall_s'] / r['wall_s']:8.2f}x")
+    print("\nIPOPT iterations of the NLP-method points (serial run), by start:")
+    for start, its in sorted(base["iterations"].items()):
+        print(f"  {start:<18s} {len(its):4d} points, {sum(its):5d} iterations, median {sorted(its)[len(its) // 2]}")
     same = all(r["tables"] == base["tables"] for r in results[1:])
     worst = max((_max_diff(base["tables"], r["tables"]) for r in results[1:]), default=0.0)
     print(f"\ntables identical point for point across executors: "

@@ -74,6 +74,7 @@ from typing import Iterable, Sequence
 import casadi as ca
 import numpy as np
 
+from lumbarfdk.fdk.compact import C_CHUNKS, MuscleTerms, muscle_chunks
 from lumbarfdk.model.urdf_builder import AXES, LEVELS
 
 __all__ = [
@@ -100,7 +101,6 @@ FORMATS = ("casadi", "c")
 FUNCTION_NAMES = tuple(n for names in GROUPS.values() for n in names)
 NLPSOL_NAME = "fdk_nlp_solver"
 DEFAULT_CFLAGS = ("-O1",)
-C_CHUNKS = 12  # muscle chunks: separate C functions for the muscle terms (see _Compact)
 _RES_UNIT = {"r": "N*m", "t": "N"}
 _X_UNIT = {"r": "rad", "t": "m"}
 
@@ -237,19 +237,9 @@ class _Compact:
         v = ca.SX.sym("v_direction", nq)
         self.sx = (x, a, k, p)
         t12l1, hip, iap, hand = p[0], p[1], p[2], p[3]
-        l = model.f_lengths(x, t12l1, hip)
-        fl = model.muscles.active_force(l)
-        force = a * fl + model.passive_tension(l)
-        # Moment arms hold the Abdomen angle (its sites' forces act on L5): differentiate the
-        # lengths at a held angle, then set the angle by the coupling.
-        abd = ca.SX.sym("abdomen_angle")
-        l_held = model.f_lengths_abdomen_held(x, t12l1, hip, abd)
-        abd_value = model.abdomen_angle(x)
-
-        def muscle_tau(idx=slice(None)):  # = moment_arms[idx].T @ force[idx], reverse mode
-            return ca.substitute(-ca.jtimes(l_held[idx], x, force[idx], True), abd, abd_value)
-
-        tau_m = muscle_tau()
+        muscles = MuscleTerms(model, x, a, t12l1, hip)  # reverse-mode products, lumbarfdk.fdk.compact
+        l, fl = muscles.lengths, muscles.fmax_fl
+        tau_m = muscles.tau()
         grav = model.f_gravity(x, t12l1, hip)
         tau_e = iap * model.f_iap(x, t12l1, hip) + hand * GRAVITY * model.f_hand_load(x, t12l1, hip)
         tau_b = bushing_generalized_force(x, k)
@@ -259,20 +249,18 @@ class _Compact:
         self.residual = ca.Function("equilibrium_residual", [x, a, k, p], [res], names, ["residual_SI"])
         self.fmax_fl = ca.Function("muscle_active_force", [x, p], [fl], ["x_coordinates_SI", "p_posture"], ["fmax_fl"])
 
-        # Chunked versions for C: one SX function per chunk of muscles plus one for the rest,
-        # summed in an MX graph. gcc's time grows faster than linearly with the size of one C
-        # function (one 165 k-instruction function: 262 s and 4.5 GB at -O1; the same
-        # arithmetic in 13 functions: 43 s and 0.6 GB).
+        # Chunked versions for C (lumbarfdk.fdk.compact): one SX function per chunk of muscles
+        # plus one for the rest, summed in an MX graph.
         X, A, K, P = self.mx_symbols()
         V = ca.MX.sym("v_direction", nq)
         rest = tau_b + tau_e - grav
         res_parts, dir_parts, len_parts = [], [], []
-        self.chunks = [c.tolist() for c in np.array_split(np.arange(nm), C_CHUNKS)]
+        self.chunks = muscle_chunks(nm)
         for i, idx in enumerate(self.chunks):
-            tm = muscle_tau(idx)
+            tm = muscles.tau(idx)
             res_parts.append(ca.Function(f"muscle_force_chunk{i}", [x, a, p], [tm])(X, A, P))
             dir_parts.append(ca.Function(f"muscle_force_chunk{i}_dir_x", [x, a, p, v], [ca.jtimes(tm, x, v)])(X, A, P, V))
-            held_dir = ca.substitute(ca.jtimes(l_held[idx], x, v), abd, abd_value)  # = -moment arms @ v
+            held_dir = muscles.length_direction(idx, v)  # = -moment arms @ v
             len_parts.append(ca.Function(f"muscle_lengths_chunk{i}_dir_x", [x, p, v], [held_dir])(X, P, V))
         res_parts.append(ca.Function("equilibrium_rest", [x, k, p], [rest])(X, K, P))
         dir_parts.append(ca.Function("equilibrium_rest_dir_x", [x, k, p, v], [ca.jtimes(rest, x, v)])(X, K, P, V))

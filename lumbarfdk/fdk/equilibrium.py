@@ -132,7 +132,7 @@ class Equilibrium:
             "static_optimization_terms", [x, k, p], [B, tau_passive + tau_b + tau_e - g], ["x", "k", "p"], ["B", "c"]
         )
         self.expressions = dict(residual=residual, m_total=m_total, tau_b=tau_b, tau_m=tau_m, force=force, l=l,
-                                residual12=residual12)
+                                residual12=residual12, tau_b12=tau_b12, m_total12=g12 - tau_e12)
         self.level_axes = model.disc_axes()
         self._jacobians: dict = {}
 

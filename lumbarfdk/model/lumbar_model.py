@@ -220,6 +220,11 @@ class LumbarModel:
         self.f_lengths_abdomen_held = ca.Function(
             "muscle_lengths_abdomen_held", args + [abd],
             [ca.substitute(lengths_free, d12, ca.DM.zeros(6))], names + ["abdomen_angle"], ["l"])
+        # The same with the T12-L1 virtual displacement as an input too: -d/d(t12l1_virtual) of
+        # these are the T12-L1 moment arms (lumbarfdk.fdk.compact).
+        self.f_lengths_virtual = ca.Function(
+            "muscle_lengths_t12l1_virtual", args + [d12, abd], [lengths_free],
+            names + ["t12l1_virtual", "abdomen_angle"], ["l"])
 
         # Loads, as generalized force per newton (exact Jacobians of the load points).
         def point_world(body, local, pose=body_pose):

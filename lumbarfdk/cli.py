@@ -188,10 +188,19 @@ def _solve_from_args(args):
     posture = posture_from_args(args)
     if args.method not in METHODS:
         raise UserError(f"--method {args.method!r}: allowed values are {', '.join(METHODS)}")
+    compiled = getattr(args, "compiled", False)
+    if compiled and args.method != "coupled":
+        raise UserError(f"--compiled: only --method coupled has a compiled Jacobian (got {args.method!r})")
     model = _load_model(args)
     stiffness = stiffness_from_args(args, model)
-    with c_stdout_to_stderr():
-        sol = solve(model, posture, stiffness, method=args.method, rule=args.rule, t12l1=args.t12l1)
+    from lumbarfdk.fdk.compiled import CompileError
+
+    try:
+        with c_stdout_to_stderr():
+            sol = solve(model, posture, stiffness, method=args.method, rule=args.rule, t12l1=args.t12l1,
+                        compiled=compiled)
+    except CompileError as exc:
+        raise UserError(str(exc)) from exc
     return model, sol
 
 
@@ -436,6 +445,11 @@ def build_parser():
 
     p = sub.add_parser("solve", help="solve one static posture with FDK (exit status 3 when not converged)")
     solve_opts(p)
+    p.add_argument("--compiled", action="store_true",
+                   help="(--method coupled) evaluate IPOPT's equilibrium Jacobian as compiled C: the same solution, "
+                        "each solver iteration about 2x faster; the first run per model compiles it once (about "
+                        "60 s with gcc; CC and LUMBARFDK_CFLAGS override), then it is cached in "
+                        "$LUMBARFDK_CACHE_DIR or ~/.cache/lumbarfdk")
     p.add_argument("--json", action="store_true")
     p.add_argument("--out", default=None, metavar="DIR", help="also write DIR/solution.json (as --json) and DIR/solution.png "
                    "(the plot-solution figure)")

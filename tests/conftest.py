@@ -34,6 +34,7 @@ GROUP_ORDER = (
     "test_sensitivity",
     "test_experiments",
     "test_validation",
+    "test_compiled",          # one C compile at -O0 (~25 s)
     "test_solution_plot",
     "test_opensim_export",
     "test_opensim_import",

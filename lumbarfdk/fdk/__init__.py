@@ -19,33 +19,40 @@ def get_equilibrium(model):
     return _SOLVERS[key][1]
 
 
-def solver(model, method: str):
+def solver(model, method: str, compiled: bool = False):
+    """The solver of a method for a model (one per process; ``compiled=True``: the ``coupled``
+    solver whose IPOPT Jacobian runs as compiled C, :mod:`lumbarfdk.fdk.compiled`)."""
     if method not in METHODS:
         raise ValueError(f"method = {method!r}: allowed values are {list(METHODS)}")
-    key = (method, id(model))
+    if compiled and method != "coupled":
+        raise ValueError(f"compiled=True: only method 'coupled' has a compiled Jacobian, not {method!r}")
+    key = (method, id(model)) + (("compiled",) if compiled else ())
     if key not in _SOLVERS:
         from lumbarfdk.fdk.coupled import CoupledSolver
         from lumbarfdk.fdk.fixed_point import FixedPointSolver
         from lumbarfdk.fdk.paper import PaperSolver
 
         cls = {"paper": PaperSolver, "coupled": CoupledSolver, "fixed-point": FixedPointSolver}[method]
-        _SOLVERS[key] = (model, cls(get_equilibrium(model)))
+        eq = get_equilibrium(model)
+        _SOLVERS[key] = (model, CoupledSolver(eq, compiled=True) if compiled else cls(eq))
     return _SOLVERS[key][1]
 
 
 def solve(model, posture, stiffness, method: str = "coupled", warm_start: bool = False, rule: str = "ratio-t",
-          t12l1: str = "locked", axes=None):
+          t12l1: str = "locked", axes=None, compiled: bool = False):
     """Solve one static posture; returns a :class:`lumbarfdk.fdk.solution.Solution`.
 
     ``rule``: ``ratio-t`` (the paper) or ``min-effort``; ``t12l1``: ``locked`` (the paper) or
     ``balanced``; ``axes``: the rotation axes that follow the rule (default: those with a non-zero
     total), see :class:`lumbarfdk.fdk.formulation.Formulation`. The result does not depend on
     earlier solves unless ``warm_start=True``, which starts from the last converged solution
-    of the same formulation (``coupled`` and ``fixed-point``)."""
+    of the same formulation (``coupled`` and ``fixed-point``). ``compiled=True`` (``coupled``
+    only): the same solve with the equilibrium Jacobian as compiled C (the first use per model
+    compiles it, about a minute; then cached on disk, see :mod:`lumbarfdk.fdk.compiled`)."""
     from lumbarfdk.fdk.formulation import Formulation
 
     from lumbarfdk.model.iap import resolve
 
     formulation = Formulation(rule=rule, t12l1=t12l1, axes=axes)
     posture = resolve(model, posture)  # iap_model "moment": the IAP force from the posture and loads
-    return solver(model, method).solve(posture, stiffness, warm_start=warm_start, formulation=formulation)
+    return solver(model, method, compiled).solve(posture, stiffness, warm_start=warm_start, formulation=formulation)

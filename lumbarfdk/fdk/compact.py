@@ -43,7 +43,8 @@ class MuscleTerms:
         self.lengths = model.f_lengths(x, t12l1, hip)
         self.fmax_fl = model.muscles.active_force(self.lengths)  # Fmax * FL(l), the tension per unit activation
         self.force = a * self.fmax_fl + model.passive_tension(self.lengths)
-        abd = ca.SX.sym("abdomen_angle")
+        abd = self._abd = ca.SX.sym("abdomen_angle")
+        self.abdomen_gain = np.asarray(ca.evalf(ca.jacobian(model.abdomen_angle(x), x))).ravel()  # the coupling is linear
         if t12l1_virtual:
             d12 = ca.SX.sym("t12l1_virtual", 6)
             self._l_held = model.f_lengths_virtual(x, t12l1, hip, d12, abd)
@@ -58,6 +59,11 @@ class MuscleTerms:
         """The generalized force of the muscles ``idx`` (= moment arms[idx]^T @ force[idx]), as a
         reverse-mode product."""
         return ca.substitute(-ca.jtimes(self._l_held[idx], self.q, self.force[idx], True), self._held, self._value)
+
+    def abdomen_direction(self, idx=slice(None)) -> ca.SX:
+        """``dl[idx]/d(Abdomen angle)``: what separates the derivative of the coupled lengths
+        (:attr:`lengths`) from that at a held angle (:meth:`length_direction`)."""
+        return ca.substitute(ca.jacobian(self._l_held[idx], self._abd), self._held, self._value)
 
     def length_direction(self, idx, v) -> ca.SX:
         """``dl[idx]/dq @ v`` at a held Abdomen angle (= -moment arms[idx] @ v)."""

@@ -51,24 +51,26 @@ class CoupledSolver:
 
     method = "coupled"
 
-    def __init__(self, equilibrium: Equilibrium, ipopt_options: dict | None = None):
+    def __init__(self, equilibrium: Equilibrium, ipopt_options: dict | None = None, compiled: bool = False):
         self.eq = equilibrium
         self.model = equilibrium.model
         self._warm: dict = {}
         self.ipopt_options = ipopt_options or {}
+        self.compiled = bool(compiled)  # IPOPT's Jacobian through compiled C (lumbarfdk.fdk.compiled)
 
     def problem(self, axes=("rz",), rule="ratio-t", t12l1="locked", stiffness=None) -> FDKProblem:
         """The problem of a formulation (built on first use; a preload-dependent stiffness adds
         its blocks as constants). Problems hold no solve state, so every solver of the same
         equilibrium shares them (a fresh solver, or the fixed-point solver's start, builds
-        nothing again)."""
-        key = (tuple(axes), rule, t12l1, preload_key(stiffness))
+        nothing again). A compiled solver's problems are its own (``compiled`` is in the key)."""
+        key = (tuple(axes), rule, t12l1, preload_key(stiffness), self.compiled)
         entry = _PROBLEMS.get(id(self.eq))
         if entry is None or entry[0] is not self.eq:  # first use, or a new equilibrium at a recycled id
             entry = _PROBLEMS[id(self.eq)] = (self.eq, {})
         problems = entry[1]
         if key not in problems:
-            problems[key] = FDKProblem(self.eq, key[:3], stiffness.preload_blocks if key[3] else None)
+            problems[key] = FDKProblem(self.eq, key[:3], stiffness.preload_blocks if key[3] else None,
+                                       compiled=self.compiled)
         return problems[key]
 
     # ---------------------------------------------------------------- warm starts (public)

@@ -141,8 +141,10 @@ class FDKProblem:
     * ``n_free``, ``n_muscles``, ``n_ratio``, ``n_compression``: block sizes of ``w``.
     """
 
-    def __init__(self, equilibrium: Equilibrium, key=(("rz",), "ratio-t", "locked"), preload_blocks=None):
+    def __init__(self, equilibrium: Equilibrium, key=(("rz",), "ratio-t", "locked"), preload_blocks=None,
+                 compiled: bool = False):
         self.equilibrium = equilibrium
+        self.compiled = bool(compiled)  # dg/dw through the compiled equilibrium Jacobian (lumbarfdk.fdk.compiled)
         self.key = (tuple(key[0]), key[1], key[2])
         self.axes, self.rule, self.t12l1 = self.key
         self.preload_dependent = preload_blocks is not None
@@ -188,18 +190,26 @@ class FDKProblem:
         return ("rz",) if set(self.axes) <= {"rz"} else fm.ROTATION_AXES
 
     @cached_property
+    def _shared_held(self) -> tuple:
+        return tuple(int(i) for i in np.flatnonzero(~fm.free_mask(self._shared_axes)))
+
+    @cached_property
     def _shared_jacobian(self) -> tuple:
-        held = np.flatnonzero(~fm.free_mask(self._shared_axes))
-        return self.equilibrium.jacobian(tuple(held), self.t12l1 == "balanced")
+        return self.equilibrium.jacobian(self._shared_held, self.t12l1 == "balanced")
 
     def _composed(self, block: str) -> ca.Function:
         """``(w, p) -> dg/dw`` or ``dg/dp`` as an MX composition: the shared equilibrium
         Jacobian by the chain rule through ``x, a, k`` and the posture parameters (x = T w, a
         the activation block, k p's first block or, preload-dependent, a function of the
         compressions), and the rule, sum and preload rows (no muscle path in them) derived here.
-        Nothing costly is built per problem."""
+        Nothing costly is built per problem. With ``compiled``, dg/dw uses the compiled C of
+        the shared ``d_xak`` (same function; compiled once per model, then cached on disk)."""
         e, eq = self._equations, self.equilibrium
         d_xak, d_p = self._shared_jacobian
+        if block == "w" and self.compiled:
+            from lumbarfdk.fdk.compiled import equilibrium_jacobian
+
+            d_xak = equilibrium_jacobian(eq, self._shared_held, self.t12l1 == "balanced")
         v = self.w if block == "w" else self.p
         xak = ca.vertcat(e["x"], e["a"], e["k"])
         pieces = ca.Function(f"fdk_jac_g_{block}_pieces", [self.w, self.p],

@@ -13,7 +13,7 @@ CasADi's virtual machine (VM), measured in this run on this machine:
 * the first solve in a new process (import, model, problem, flexion_22 coupled) with the
   library already in the cache, VM vs compiled, in alternating pairs.
 
-    python benchmarks/bench_compiled.py [--cflags -O0 -O1 -O2] [--calls 50] [--repeats 3]
+    python benchmarks/bench_compiled.py [--cflags=-O0,-O1,-O2] [--calls 50] [--repeats 3]
 """
 
 from __future__ import annotations
@@ -71,15 +71,15 @@ def median_call(f, args, n):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--cflags", nargs="+", default=None,
-                    help="compiler flag sets to compare, each one string (default: the product's)")
+    ap.add_argument("--cflags", default=None,
+                    help="compiler flag sets to compare, comma-separated, e.g. --cflags=-O0,-O1,-O2 (default: the product's)")
     ap.add_argument("--calls", type=int, default=50)
     ap.add_argument("--repeats", type=int, default=3, help="cold processes per variant")
     args = ap.parse_args()
 
     from lumbarfdk.fdk import compiled
 
-    flag_sets = args.cflags or [" ".join(compiled.DEFAULT_CFLAGS)]
+    flag_sets = args.cflags.split(",") if args.cflags else [" ".join(compiled.DEFAULT_CFLAGS)]
     tmp = tempfile.TemporaryDirectory(prefix="bench-compiled-")
     caches = {}
     print(f"cold compile of the sagittal equilibrium Jacobian ({' '.join(compiled.compiler())}), "

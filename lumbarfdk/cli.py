@@ -290,10 +290,17 @@ def cmd_validate(args):
     out = Path(args.out)
     if out.exists() and any(out.iterdir()):
         raise UserError(f"--out {out}: exists and is not empty (choose a new directory)")
+    if args.compiled and args.method != "coupled":
+        raise UserError(f"--compiled: only --method coupled has a compiled Jacobian (got {args.method!r})")
     tasks = [t.strip() for t in args.tasks.split(",") if t.strip()] if args.tasks else None
-    with c_stdout_to_stderr():
-        res = run_validation(stiffness_name=args.stiffness, method=args.method, rule=args.rule, tasks=tasks,
-                             iap_model=args.iap_model)
+    from lumbarfdk.fdk.compiled import CompileError
+
+    try:
+        with c_stdout_to_stderr():
+            res = run_validation(stiffness_name=args.stiffness, method=args.method, rule=args.rule, tasks=tasks,
+                                 iap_model=args.iap_model, compiled=args.compiled)
+    except CompileError as exc:
+        raise UserError(str(exc)) from exc
     write_outputs(res, out)
     st = res["statistics"]["ghezelbash"]
     print(f"wrote {out}/report.md (+ figure, CSV, JSON); Ghezelbash: n {st['n']}, RMSE {st.get('rmse_MPa')}, "
@@ -372,6 +379,10 @@ def cmd_mechanics_effect(args):
 
 
 # ------------------------------------------------------------------------------ parser
+COMPILED_HELP = ("(--method coupled) evaluate IPOPT's equilibrium Jacobian as compiled C: the same solution, "
+                 "each Jacobian call about 1.5x faster; the first use per model and formulation family (sagittal, "
+                 "3-D) compiles it once (about 65 s with gcc -O1; CC and LUMBARFDK_CFLAGS override) and caches it "
+                 "in $LUMBARFDK_CACHE_DIR, else $XDG_CACHE_HOME/lumbarfdk or ~/.cache/lumbarfdk")
 SOLVE_DEFAULTS = {"posture": "flexion_22", "stiffness": "coupled", "stiffness_file": None, "stiffness_reference": "joint",
                   "method": "coupled", "rule": "ratio-t", "t12l1": "locked"}
 SOLVE_DESTS = tuple(SOLVE_DEFAULTS) + tuple(POSTURE_FLAGS) + ("load_at", "mass", "height")
@@ -445,11 +456,7 @@ def build_parser():
 
     p = sub.add_parser("solve", help="solve one static posture with FDK (exit status 3 when not converged)")
     solve_opts(p)
-    p.add_argument("--compiled", action="store_true",
-                   help="(--method coupled) evaluate IPOPT's equilibrium Jacobian as compiled C: the same solution, "
-                        "each solver iteration about 2x faster; the first run per model compiles it once (about "
-                        "60 s with gcc; CC and LUMBARFDK_CFLAGS override), then it is cached in "
-                        "$LUMBARFDK_CACHE_DIR or ~/.cache/lumbarfdk")
+    p.add_argument("--compiled", action="store_true", help=COMPILED_HELP)
     p.add_argument("--json", action="store_true")
     p.add_argument("--out", default=None, metavar="DIR", help="also write DIR/solution.json (as --json) and DIR/solution.png "
                    "(the plot-solution figure)")
@@ -463,6 +470,7 @@ def build_parser():
     p.add_argument("--rule", default="ratio-t", choices=("ratio-t", "min-effort"))
     p.add_argument("--iap-model", default="moment", choices=("constant", "moment"))
     p.add_argument("--tasks", default=None, help="comma-separated task names (default: the whole catalogue)")
+    p.add_argument("--compiled", action="store_true", help=COMPILED_HELP)
     p.set_defaults(func=cmd_validate)
 
     p = sub.add_parser("plot-solution", help="draw a solved pose: sagittal and frontal views, muscles coloured by "

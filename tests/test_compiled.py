@@ -118,10 +118,17 @@ def test_missing_or_broken_compiler_is_a_clear_error(first_build, cache, monkeyp
     assert sorted(p.name for p in cache.iterdir()) == before  # nothing half-written
 
 
-def test_cli_compiled_flag(capsys):
+def test_cli_and_validation_plumbing(model, capsys, tmp_path):
     from lumbarfdk.cli import build_parser, main
+    from lumbarfdk.validation import run
 
-    assert build_parser().parse_args(["solve", "--compiled"]).compiled is True
-    assert build_parser().parse_args(["solve"]).compiled is False
+    for command in ("solve", "validate"):
+        assert build_parser().parse_args([command, "--compiled"]).compiled is True
+        assert build_parser().parse_args([command]).compiled is False
     assert main(["solve", "--compiled", "--method", "paper"]) == 2
     assert "--compiled: only --method coupled" in capsys.readouterr().err
+    assert main(["validate", "--compiled", "--method", "paper", "--out", str(tmp_path / "v")]) == 2
+    assert "--compiled: only --method coupled" in capsys.readouterr().err
+    run.task_solver(model, "coupled", compiled=True)
+    solvers = [s for (_, _, c), (_, s) in run._TASK_SOLVERS.items() if c]
+    assert solvers and all(s.compiled for s in solvers)

@@ -30,23 +30,25 @@ FAIL_FAST_IPOPT = {"ipopt.max_iter": 100}
 _TASK_SOLVERS: dict = {}
 
 
-def task_solver(model, method: str, ipopt_options: dict | None = FAIL_FAST_IPOPT):
+def task_solver(model, method: str, ipopt_options: dict | None = FAIL_FAST_IPOPT, compiled: bool = False):
     """A solve function ``f(posture, stiffness, rule) -> Solution`` for the validation tasks.
 
     ``coupled``: its own :class:`~lumbarfdk.fdk.coupled.CoupledSolver` with ``ipopt_options``
-    (the public constructor option; the shared solver of ``lumbarfdk.fdk.solve`` is untouched);
-    other methods: ``lumbarfdk.fdk.solve`` as it is."""
+    and ``compiled`` (the public constructor options; the shared solver of ``lumbarfdk.fdk.solve``
+    is untouched); other methods: ``lumbarfdk.fdk.solve`` as it is."""
     from lumbarfdk.fdk import get_equilibrium, solve
     from lumbarfdk.model.iap import resolve
 
     if method != "coupled" or not ipopt_options:
-        return lambda posture, stiffness, rule: solve(model, posture, stiffness, method=method, rule=rule)
+        return lambda posture, stiffness, rule: solve(model, posture, stiffness, method=method, rule=rule,
+                                                      compiled=compiled)
     from lumbarfdk.fdk.coupled import CoupledSolver
     from lumbarfdk.fdk.formulation import Formulation
 
-    key = (id(model), tuple(sorted(ipopt_options.items())))
+    key = (id(model), tuple(sorted(ipopt_options.items())), bool(compiled))
     if key not in _TASK_SOLVERS:  # built NLPs are reused by later validations in this process
-        _TASK_SOLVERS[key] = (model, CoupledSolver(get_equilibrium(model), ipopt_options=dict(ipopt_options)))
+        _TASK_SOLVERS[key] = (model, CoupledSolver(get_equilibrium(model), ipopt_options=dict(ipopt_options),
+                                                   compiled=compiled))
     cs = _TASK_SOLVERS[key][1]
     return lambda posture, stiffness, rule: cs.solve(resolve(model, posture), stiffness,
                                                     formulation=Formulation(rule=rule))
@@ -75,10 +77,11 @@ def statistics(measured, predicted) -> dict:
 
 def run_validation(stiffness_name="coupled", method="coupled", rule="ratio-t", tasks=None, catalogue=CATALOGUE,
                    iap_model="moment", passive="none", kinematics_check=True, model=None,
-                   ipopt_options: dict | None = FAIL_FAST_IPOPT) -> dict:
+                   ipopt_options: dict | None = FAIL_FAST_IPOPT, compiled: bool = False) -> dict:
     """Solve the catalogue's tasks (all, or the names in ``tasks``) and the kinematics posture
     (unless ``kinematics_check=False``). ``model``: a ready model of the catalogue's subject
-    (default: loaded here). ``ipopt_options``: passed to the coupled solver (fail fast)."""
+    (default: loaded here). ``ipopt_options``: passed to the coupled solver (fail fast);
+    ``compiled``: its equilibrium Jacobian as compiled C (:mod:`lumbarfdk.fdk.compiled`)."""
     import lumbarfdk
     from lumbarfdk.bushing import Stiffness
     from lumbarfdk.model.anthropometry import Subject
@@ -97,7 +100,7 @@ def run_validation(stiffness_name="coupled", method="coupled", rule="ratio-t", t
     if model is None:
         model = lumbarfdk.load_model(subject=Subject(float(sub["mass_kg"]), float(sub["height_m"]), sub["sex"]),
                                      passive=passive)
-    solve_task = task_solver(model, method, ipopt_options)
+    solve_task = task_solver(model, method, ipopt_options, compiled)
     stiffness = Stiffness.preset(stiffness_name)
     area, rel = float(sub["disc_area_mm2"]), float(cat["relative_tolerance"])
     rows = []

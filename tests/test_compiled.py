@@ -17,6 +17,7 @@ import pytest
 from lumbarfdk.fdk import compiled, formulation as fm
 
 L4L5_FLEXION_22_COUPLED_N = 916.158207  # VM coupled solve, flexion_22, coupled stiffness (tests/test_fdk.py)
+GENERATED = compiled._generated  # the module's own, restored between cases
 SAGITTAL_HELD = tuple(int(i) for i in np.flatnonzero(~fm.free_mask(("rz",))))  # bend and twist
 
 
@@ -50,7 +51,9 @@ def test_first_build_compiles_into_the_cache_dir_and_says_so(first_build, cache)
     assert len(libs) == 1 and len(libs[0].stem) == 64  # named by a sha256
     assert "compiling the equilibrium Jacobian (one time" in message and str(libs[0]) in message
     assert "done in" in message
-    assert [p.name for p in cache.iterdir()] == [libs[0].name]  # no temporary files left
+    recipes = list(cache.glob("*.recipe"))  # the recipe of the C names its library
+    assert len(recipes) == 1 and recipes[0].read_text() == libs[0].name
+    assert sorted(cache.iterdir()) == sorted(libs + recipes)  # no temporary files left
 
 
 def test_compiled_jacobian_equals_the_virtual_machine(first_build):
@@ -88,20 +91,29 @@ def test_coupled_solve_with_compiled_jacobian_is_the_vm_solution(model, first_bu
 
 
 def test_second_build_hits_the_cache(first_build, cache, monkeypatch):
-    """A fresh process (nothing generated or loaded yet) finds the library: no compile, no message."""
+    """A fresh process (nothing generated or loaded yet) finds the library by its recipe without
+    generating the C; without the recipe file, by the fingerprint of the regenerated C. Neither
+    compiles or prints anything."""
     eq, f, _ = first_build
-    lib = next(cache.glob("*.so"))
+    lib, index = next(cache.glob("*.so")), next(cache.glob("*.recipe"))
     stamp = lib.stat().st_mtime_ns
-    monkeypatch.setattr(compiled, "_SOURCES", {})
-    monkeypatch.setattr(compiled, "_LOADED", {})
     monkeypatch.setattr(compiled, "compile_library", lambda *a, **k: pytest.fail("compiled again"))
-    err = io.StringIO()
-    with contextlib.redirect_stderr(err):
-        again = compiled.equilibrium_jacobian(eq, SAGITTAL_HELD, False)
-    assert err.getvalue() == ""
-    assert lib.stat().st_mtime_ns == stamp and len(list(cache.iterdir())) == 1
     args = compiled.random_points(eq.model, 1, seed=5)[0]
-    assert np.array_equal(np.asarray(ca.DM(again(*args)).nonzeros()), np.asarray(ca.DM(f(*args)).nonzeros()))
+    expected = np.asarray(ca.DM(f(*args)).nonzeros())
+    for recorded in (True, False):
+        monkeypatch.setattr(compiled, "_LOADED", {})
+        monkeypatch.setattr(compiled, "_SOURCES", {})
+        if recorded:
+            monkeypatch.setattr(compiled, "_generated", lambda *a: pytest.fail("generated the C again"))
+        else:
+            monkeypatch.setattr(compiled, "_generated", GENERATED)
+            index.unlink()
+        err = io.StringIO()
+        with contextlib.redirect_stderr(err):
+            again = compiled.equilibrium_jacobian(eq, SAGITTAL_HELD, False)
+        assert err.getvalue() == ""
+        assert np.array_equal(np.asarray(ca.DM(again(*args)).nonzeros()), expected)
+    assert lib.stat().st_mtime_ns == stamp and index.read_text() == lib.name and len(list(cache.iterdir())) == 2
 
 
 @pytest.mark.parametrize("cc,expected", [("/nonexistent/bin/gcc", "needs a C compiler"),

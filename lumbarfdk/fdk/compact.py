@@ -47,24 +47,30 @@ class MuscleTerms:
         self.abdomen_gain = np.asarray(ca.evalf(ca.jacobian(model.abdomen_angle(x), x))).ravel()  # the coupling is linear
         if t12l1_virtual:
             d12 = ca.SX.sym("t12l1_virtual", 6)
-            self._l_held = model.f_lengths_virtual(x, t12l1, hip, d12, abd)
+            self.lengths_held = model.f_lengths_virtual(x, t12l1, hip, d12, abd)
             self.q = ca.vertcat(x, d12)
             self._held, self._value = ca.vertcat(d12, abd), ca.vertcat(ca.DM.zeros(6), model.abdomen_angle(x))
         else:
-            self._l_held = model.f_lengths_abdomen_held(x, t12l1, hip, abd)
+            self.lengths_held = model.f_lengths_abdomen_held(x, t12l1, hip, abd)
             self.q = x
             self._held, self._value = abd, model.abdomen_angle(x)
+
+    @property
+    def held_symbols(self) -> ca.SX:
+        """The symbols held while taking moment arms (the Abdomen angle; the T12-L1 virtual
+        displacement first, with ``t12l1_virtual``), which :meth:`tau` sets to their values."""
+        return self._held
 
     def tau(self, idx=slice(None)) -> ca.SX:
         """The generalized force of the muscles ``idx`` (= moment arms[idx]^T @ force[idx]), as a
         reverse-mode product."""
-        return ca.substitute(-ca.jtimes(self._l_held[idx], self.q, self.force[idx], True), self._held, self._value)
+        return ca.substitute(-ca.jtimes(self.lengths_held[idx], self.q, self.force[idx], True), self._held, self._value)
 
     def abdomen_direction(self, idx=slice(None)) -> ca.SX:
         """``dl[idx]/d(Abdomen angle)``: what separates the derivative of the coupled lengths
         (:attr:`lengths`) from that at a held angle (:meth:`length_direction`)."""
-        return ca.substitute(ca.jacobian(self._l_held[idx], self._abd), self._held, self._value)
+        return ca.substitute(ca.jacobian(self.lengths_held[idx], self._abd), self._held, self._value)
 
     def length_direction(self, idx, v) -> ca.SX:
         """``dl[idx]/dq @ v`` at a held Abdomen angle (= -moment arms[idx] @ v)."""
-        return ca.substitute(ca.jtimes(self._l_held[idx], self.q, v), self._held, self._value)
+        return ca.substitute(ca.jtimes(self.lengths_held[idx], self.q, v), self._held, self._value)

@@ -37,6 +37,7 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
+from lumbarfdk.fdk import compact
 from lumbarfdk.fdk.compact import MuscleTerms, muscle_chunks
 
 # Measured on the 2-core machine (benchmarks/bench_compiled.py, the sagittal Jacobian): see
@@ -55,7 +56,7 @@ class CompileError(RuntimeError):
 # smaller, compiles faster and runs faster.
 CSE = {"cse": True}
 
-_SOURCES: dict = {}  # (id(eq), held, t12l1_rows) -> (eq, name, generated C source)
+_SOURCES: dict = {}  # (id(eq), held, t12l1_rows) -> (eq, generated C source)
 _LOADED: dict = {}  # library path -> the checked casadi.external
 
 
@@ -154,25 +155,73 @@ def _function_name(held, t12l1_rows) -> str:
 # --------------------------------------------------------------------------- generate, compile, load
 def equilibrium_jacobian(eq, held: tuple = (), t12l1_rows: bool = False) -> ca.Function:
     """The compiled ``d_xak`` of ``eq.jacobian(held, t12l1_rows)``: compiled on first use
-    (minutes at most; a message on stderr), then loaded from the cache; checked against the
-    virtual machine's function when first loaded in a process."""
+    (about a minute at -O1; a message on stderr), then loaded from the cache; checked against
+    the virtual machine's function when first loaded in a process.
+
+    Generating the C takes seconds (the common-subexpression elimination), so a process first
+    looks the library up by a *recipe*: the sha256 of everything the C is generated from (the
+    model's symbolic lengths, forces and loads as serialized CasADi functions, the source of
+    this module and of :mod:`lumbarfdk.fdk.compact`, the variant, compiler, flags and CasADi
+    version), recorded next to the library when it is made. Without a recorded recipe the C is
+    generated and the library found or compiled by the C's own fingerprint."""
     held = tuple(sorted(int(i) for i in held))
-    name, source = _generated(eq, held, bool(t12l1_rows))
+    t12l1_rows = bool(t12l1_rows)
     cc, flags = compiler(), cflags()
-    fingerprint = hashlib.sha256("\0".join([source, shlex.join(cc), shlex.join(flags), ca.__version__]).encode())
-    lib = cache_dir() / f"{fingerprint.hexdigest()}.so"
-    if str(lib) in _LOADED:
-        return _LOADED[str(lib)]
-    if not lib.is_file():
-        compile_library(source, name, lib, cc, flags)
-    f = ca.external(name, str(lib))
-    check(f, eq.jacobian(held, t12l1_rows)[0], eq.model)
-    _LOADED[str(lib)] = f
-    return f
+    name = _function_name(held, t12l1_rows)
+    index = cache_dir() / f"{recipe(eq, held, t12l1_rows, cc, flags)}.recipe"
+    lib = _recorded(index)
+    if lib is None:
+        source = _generated(eq, held, t12l1_rows)
+        fingerprint = hashlib.sha256("\0".join([source, shlex.join(cc), shlex.join(flags), ca.__version__]).encode())
+        lib = cache_dir() / f"{fingerprint.hexdigest()}.so"
+        if not lib.is_file():
+            compile_library(source, name, lib, cc, flags)
+        _write_atomic(index, lib.name)  # the next process skips generating the C
+    if str(lib) not in _LOADED:
+        f = ca.external(name, str(lib))
+        check(f, eq.jacobian(held, t12l1_rows)[0], eq.model)
+        _LOADED[str(lib)] = f
+    return _LOADED[str(lib)]
 
 
-def _generated(eq, held, t12l1_rows) -> tuple[str, str]:
-    """The function's name and generated C (built once per process and variant)."""
+def recipe(eq, held, t12l1_rows, cc, flags) -> str:
+    """sha256 of everything the generated C depends on (see :func:`equilibrium_jacobian`)."""
+    x, a, k, p = eq.x, eq.a, eq.k, eq.p
+    muscles = MuscleTerms(eq.model, x, a, p[0], p[1], t12l1_virtual=t12l1_rows)
+    pieces = ca.Function("recipe", [x, a, k, p, muscles.held_symbols],
+                         [muscles.lengths, muscles.fmax_fl, muscles.force, muscles.lengths_held,
+                          eq.expressions["tau_b"], eq.expressions["m_total"], eq.expressions["tau_b12"],
+                          eq.expressions["m_total12"], eq.model.abdomen_angle(x)])
+    h = hashlib.sha256(pieces.serialize().encode())
+    for module in (__file__, compact.__file__):
+        h.update(Path(module).read_bytes())
+    h.update("\0".join([repr((held, t12l1_rows)), shlex.join(cc), shlex.join(flags), ca.__version__]).encode())
+    return h.hexdigest()
+
+
+def _recorded(index: Path) -> Path | None:
+    """The library a recipe file names, if both exist."""
+    try:
+        lib = index.parent / index.read_text().strip()
+    except OSError:
+        return None
+    return lib if lib.suffix == ".so" and lib.is_file() else None
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}-", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def _generated(eq, held, t12l1_rows) -> str:
+    """The generated C of the compact function (once per process and variant)."""
     key = (id(eq), held, t12l1_rows)
     entry = _SOURCES.get(key)
     if entry is None or entry[0] is not eq:
@@ -182,8 +231,8 @@ def _generated(eq, held, t12l1_rows) -> tuple[str, str]:
             cg.add(f)
             cg.generate(tmp + os.sep)
             source = (Path(tmp) / f"{f.name()}.c").read_text()
-        entry = _SOURCES[key] = (eq, f.name(), source)
-    return entry[1], entry[2]
+        entry = _SOURCES[key] = (eq, source)
+    return entry[1]
 
 
 def compile_library(source: str, name: str, lib: Path, cc: list[str], flags: list[str]) -> float:

@@ -380,8 +380,8 @@ def cmd_mechanics_effect(args):
 
 # ------------------------------------------------------------------------------ parser
 COMPILED_HELP = ("(--method coupled) evaluate IPOPT's equilibrium Jacobian as compiled C: the same solution, "
-                 "each Jacobian call about 1.5x faster; the first use per model and formulation family (sagittal, "
-                 "3-D) compiles it once (about 65 s with gcc -O1; CC and LUMBARFDK_CFLAGS override) and caches it "
+                 "each Jacobian call about 1.8x faster; the first use per model and formulation family (sagittal, "
+                 "3-D) compiles it once (1-1.5 min with gcc -O1; CC and LUMBARFDK_CFLAGS override) and caches it "
                  "in $LUMBARFDK_CACHE_DIR, else $XDG_CACHE_HOME/lumbarfdk or ~/.cache/lumbarfdk")
 SOLVE_DEFAULTS = {"posture": "flexion_22", "stiffness": "coupled", "stiffness_file": None, "stiffness_reference": "joint",
                   "method": "coupled", "rule": "ratio-t", "t12l1": "locked"}

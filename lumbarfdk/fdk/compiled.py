@@ -14,8 +14,9 @@ Cache: the shared library lives in the user's cache directory (``$LUMBARFDK_CACH
 package), named by the sha256 of the generated C, the compiler command, its flags and the
 CasADi version: another model (a scaled subject, an imported OpenSim model) or another code
 version gets its own file. It is compiled into a temporary file next to it and renamed, so an
-interrupted compile leaves nothing and concurrent processes are safe. ``CC`` chooses the
-compiler (default ``gcc``), ``LUMBARFDK_CFLAGS`` its flags (default ``-O1``, see
+interrupted compile leaves nothing and concurrent processes are safe. A ``<recipe>.recipe``
+file next to it lets later processes find it without generating the C (seconds). ``CC``
+chooses the compiler (default ``gcc``), ``LUMBARFDK_CFLAGS`` its flags (default ``-O1``, see
 ``DEFAULT_CFLAGS``).
 
 Every library is checked against the virtual machine's ``d_xak`` at two random points when a
@@ -40,8 +41,9 @@ import numpy as np
 from lumbarfdk.fdk import compact
 from lumbarfdk.fdk.compact import MuscleTerms, muscle_chunks
 
-# Measured on the 2-core machine (benchmarks/bench_compiled.py, the sagittal Jacobian): see
-# the README's "Compiled Jacobian". -O1 is the best compile-time/run-time trade-off.
+# Measured on the 2-core machine (benchmarks/bench_compiled.py, the sagittal Jacobian, machine
+# shared): -O0 compiles in 16 s and runs no faster than the VM (9.5 vs 10.8 ms per call); -O1
+# 64-92 s, 0.7 GB, 5.7 ms; -O2 174 s, 1.1 GB, 4.0 ms. -O1: the gain for a one-minute compile.
 DEFAULT_CFLAGS = ("-O1",)
 CHECK_RTOL = 1e-9  # largest difference to the VM Jacobian, relative to its largest entry
 OPTION = "compiled=True (lumbarfdk solve --compiled)"

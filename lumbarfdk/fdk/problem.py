@@ -140,7 +140,7 @@ class FDKProblem:
     * ``free``: mask of the 30 coordinates that are unknowns; ``T``: ``x = T w`` (30 x nw);
     * ``n_free``, ``n_muscles``, ``n_ratio``, ``n_compression``: block sizes of ``w``;
     * ``compiled``: dg/dw evaluates the shared equilibrium Jacobian as compiled C
-      (:mod:`lumbarfdk.fdk.compiled`; the same function, about 1.5x faster per call).
+      (:mod:`lumbarfdk.fdk.compiled`; the same function, about 1.8x faster per call).
     """
 
     def __init__(self, equilibrium: Equilibrium, key=(("rz",), "ratio-t", "locked"), preload_blocks=None,

@@ -71,6 +71,16 @@ def test_compiled_jacobian_equals_the_virtual_machine(first_build):
         assert np.array_equal(np.asarray(ca.DM(f(x, *args[1:])).nonzeros()), j_c)
 
 
+def test_the_load_time_check_fails_loudly_on_a_wrong_library(first_build):
+    eq, f, _ = first_build
+    vm = eq.jacobian(SAGITTAL_HELD, False)[0]
+    args = [ca.MX.sym(vm.name_in(i), vm.sparsity_in(i)) for i in range(4)]
+    off = ca.Function("off", args, [f(*args) * (1 + 1e-7)])  # a wrong entry far above rounding
+    assert compiled.check(f, vm, eq.model) < 1e-14
+    with pytest.raises(RuntimeError, match="differs from the virtual machine's"):
+        compiled.check(off, vm, eq.model)
+
+
 def test_coupled_solve_with_compiled_jacobian_is_the_vm_solution(model, first_build, solutions):
     from lumbarfdk.bushing import Stiffness
     from lumbarfdk.fdk import solve, solver

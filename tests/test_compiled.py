@@ -49,7 +49,8 @@ def test_first_build_compiles_into_the_cache_dir_and_says_so(first_build, cache)
     _, _, message = first_build
     libs = list(cache.glob("*.so"))
     assert len(libs) == 1 and len(libs[0].stem) == 64  # named by a sha256
-    assert "compiling the equilibrium Jacobian (one time" in message and str(libs[0]) in message
+    assert "compiling the equilibrium Jacobian of 20 free coordinates (one time, gcc -O0" in message
+    assert str(libs[0]) in message
     assert "done in" in message
     recipes = list(cache.glob("*.recipe"))  # the recipe of the C names its library
     assert len(recipes) == 1 and recipes[0].read_text() == libs[0].name

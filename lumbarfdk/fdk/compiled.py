@@ -177,7 +177,8 @@ def equilibrium_jacobian(eq, held: tuple = (), t12l1_rows: bool = False) -> ca.F
         fingerprint = hashlib.sha256("\0".join([source, shlex.join(cc), shlex.join(flags), ca.__version__]).encode())
         lib = cache_dir() / f"{fingerprint.hexdigest()}.so"
         if not lib.is_file():
-            compile_library(source, name, lib, cc, flags)
+            what = f" of {eq.model.n_q - len(held)} free coordinates{' with the T12-L1 rows' if t12l1_rows else ''}"
+            compile_library(source, name, lib, cc, flags, what)
         _write_atomic(index, lib.name)  # the next process skips generating the C
     if str(lib) not in _LOADED:
         f = ca.external(name, str(lib))
@@ -237,8 +238,9 @@ def _generated(eq, held, t12l1_rows) -> str:
     return entry[1]
 
 
-def compile_library(source: str, name: str, lib: Path, cc: list[str], flags: list[str]) -> float:
-    """Compile ``source`` into the shared library ``lib`` (atomically); returns seconds."""
+def compile_library(source: str, name: str, lib: Path, cc: list[str], flags: list[str], what: str = "") -> float:
+    """Compile ``source`` into the shared library ``lib`` (atomically); returns seconds.
+    ``what``: the variant, for the message."""
     exe = shutil.which(cc[0]) if cc else None
     if exe is None:
         raise CompileError(
@@ -246,7 +248,8 @@ def compile_library(source: str, name: str, lib: Path, cc: list[str], flags: lis
             "was not found; install gcc (or set CC to a C compiler), or solve without the option")
     lib.parent.mkdir(parents=True, exist_ok=True)
     shown = str(lib).replace(str(Path.home()), "~", 1)
-    print(f"lumbarfdk: compiling the equilibrium Jacobian (one time, about a minute) into {shown} ...",
+    print(f"lumbarfdk: compiling the equilibrium Jacobian{what} (one time, {shlex.join([*cc, *flags])}, "
+          f"about a minute at -O1) into {shown} ...",
           file=sys.stderr, flush=True)
     t0 = time.perf_counter()
     fd, tmp_so = tempfile.mkstemp(prefix=f".{name}-", suffix=".so.tmp", dir=lib.parent)

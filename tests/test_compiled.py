@@ -7,8 +7,10 @@ machine's Jacobian (``Equilibrium.jacobian``) or the known solution.
 
 from __future__ import annotations
 
+import argparse
 import contextlib
 import io
+import json
 
 import casadi as ca
 import numpy as np
@@ -155,3 +157,29 @@ def test_cli_and_validation_plumbing(model, capsys, tmp_path):
     run.task_solver(model, "coupled", compiled=True)
     solvers = [s for (_, _, c), (_, s) in run._TASK_SOLVERS.items() if c]
     assert solvers and all(s.compiled for s in solvers)
+
+
+def test_experiment_runner_solves_coupled_points_compiled(first_build, tmp_path):
+    """``lumbarfdk run/reproduce --compiled``: the coupled points carry ``compiled`` in their
+    spec (so in their id), are solved through the compiled library, and give the virtual
+    machine's table."""
+    from lumbarfdk.experiments import cli, runner
+
+    for command in ("run", "reproduce"):
+        parser = argparse.ArgumentParser()
+        cli.add_commands(parser.add_subparsers())
+        args = [command, "--out", "o", "--compiled"] + (["x.yaml"] if command == "run" else [])
+        assert parser.parse_args(args).compiled is True
+    config = {"name": "c", "method": "coupled", "posture": "flexion_22", "stiffness": "coupled",
+              "sweeps": [{"label": "k33", "parameters": {"stiffness.L4-L5.k33": [500.0]}}]}
+    tables = {}
+    for flag in (False, True):
+        res = runner.run(config, tmp_path / str(flag), executor="serial", progress=False, figure=False, compiled=flag)
+        rows = runner.read_csv(res.csv)
+        assert [r["status"] for r in rows] == ["ok", "ok"]
+        specs = [json.loads((res.out / "points" / f"{r['point_id']}.json").read_text())["spec"] for r in rows]
+        assert all(s.get("compiled", False) is flag for s in specs)
+        tables[flag] = rows
+    for vm, c in zip(tables[False], tables[True]):
+        assert vm["point_id"] != c["point_id"]
+        assert float(c["L4-L5_compression_N"]) == pytest.approx(float(vm["L4-L5_compression_N"]), rel=1e-9)

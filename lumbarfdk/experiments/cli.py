@@ -26,6 +26,13 @@ def _executor_options(p):
     g.add_argument("--quiet", action="store_true", help="no progress bar")
 
 
+def _compiled_option(p):
+    p.add_argument("--compiled", action="store_true",
+                   help="the coupled-method points evaluate IPOPT's equilibrium Jacobian as compiled C (the same "
+                        "solutions; see `lumbarfdk solve --help`): compiled once per model and formulation family "
+                        "(1-1.5 min with gcc -O1) into the user's cache directory; other methods' points are unchanged")
+
+
 def _resume_options(p):
     p.add_argument("--resume", action="store_true",
                    help="continue an interrupted run in --out: finished points are kept, not recomputed")
@@ -43,6 +50,7 @@ def add_commands(subparsers) -> None:
     _resume_options(p)
     p.add_argument("--no-figure", action="store_true", help="do not draw the figure")
     p.add_argument("--dry-run", action="store_true", help="validate and print the plan; solve nothing, write nothing")
+    _compiled_option(p)
     _executor_options(p)
     p.set_defaults(func=cmd_run)
 
@@ -55,6 +63,7 @@ def add_commands(subparsers) -> None:
     p.add_argument("--experiments", default=None, metavar="DIR", help="folder of the paper's experiment configs "
                                                                        "(default: experiments/ of the source tree)")
     p.add_argument("--only", default=None, metavar="NAMES", help="comma-separated subset, e.g. fig3,fig4")
+    _compiled_option(p)
     _executor_options(p)
     p.set_defaults(func=cmd_reproduce)
 
@@ -94,7 +103,7 @@ def cmd_run(args):
 
     _check_jobs(args)
     t0 = time.perf_counter()
-    pl = runner.load_plan(args.experiment)  # every error raised here, before anything is written
+    pl = runner.load_plan(args.experiment, compiled=args.compiled)  # every error raised here, before anything is written
     if args.dry_run:
         cases = ", ".join(f"{c} ({i['method']}, {i['posture']}, {i['stiffness']})" for c, i in pl.cases.items())
         print(f"{pl.name}: {len(pl.rows)} table rows, {len(pl.nodes)} unique solves; cases: {cases}")
@@ -128,7 +137,7 @@ def cmd_reproduce(args):
     try:
         res = runner.reproduce(out, experiments=args.experiments, only=only, executor=args.executor, jobs=args.jobs,
                                scheduler=args.scheduler, resume=args.resume, force=args.force,
-                               progress=not args.quiet)
+                               progress=not args.quiet, compiled=args.compiled)
     except KeyboardInterrupt:
         _interrupted(out)
         raise

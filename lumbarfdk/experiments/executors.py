@@ -76,7 +76,7 @@ def init_worker(setups: list[dict] | None = None, ignore_sigint: bool = True, en
             model = load_model(setup["model"])
             from lumbarfdk import fdk
 
-            s = fdk.solver(model, setup["method"])
+            s = fdk.solver(model, setup["method"], setup.get("compiled", False))
             if hasattr(s, "problem"):
                 s.problem().ipopt()  # build the sagittal NLP now, in parallel on every worker
         except Exception:  # noqa: BLE001 -- the point itself will report the problem
@@ -84,10 +84,11 @@ def init_worker(setups: list[dict] | None = None, ignore_sigint: bool = True, en
 
 
 def setups_of(specs) -> list[dict]:
-    """Unique (model, method) pairs of node specs, for :func:`init_worker`."""
+    """Unique (model, method, compiled) of node specs, for :func:`init_worker`."""
     uniq = {}
     for spec in specs:
-        uniq[json.dumps([spec["model"], spec["method"]], sort_keys=True)] = {"model": spec["model"], "method": spec["method"]}
+        setup = {"model": spec["model"], "method": spec["method"], "compiled": bool(spec.get("compiled"))}
+        uniq[json.dumps(setup, sort_keys=True)] = setup
     return list(uniq.values())
 
 
@@ -155,7 +156,7 @@ def start_of(solver) -> str | None:
 def reset_history(solver) -> None:
     """Forget what earlier solves left in the solver (beyond the warm start we hand it), so a
     point's result does not depend on which points its process solved before. The ``paper``
-    solver's cached qpOASES QPs hot-start from the previous QP (about 1e-11 N differences)."""
+    solver's cached QP solvers start from the previous QP's working set (about 1e-11 N differences)."""
     if hasattr(solver, "reset_history"):
         solver.reset_history()
     elif isinstance(getattr(solver, "_qp", None), dict):
@@ -198,12 +199,14 @@ def run_point(payload) -> dict:
             options = spec.get("formulation") or {}
             formulation = Formulation(rule=options.get("rule", "ratio-t"), t12l1=options.get("t12l1", "locked"),
                                       axes=options.get("axes"))
-            s = fdk.solver(model, method)
+            compiled = bool(spec.get("compiled"))  # coupled only (lumbarfdk.fdk.compiled)
+            s = fdk.solver(model, method, compiled)
             reset_history(s)
             use_warm = warm is not None and method in WARM_START_METHODS
             if use_warm:
                 set_warm_state(s, posture, warm, formulation)
-            sol = fdk.solve(model, posture, stiffness, method=method, warm_start=use_warm, **formulation.to_dict())
+            sol = fdk.solve(model, posture, stiffness, method=method, warm_start=use_warm, compiled=compiled,
+                            **formulation.to_dict())
             d = _jsonable(sol.to_dict())
             solve_s = d.get("solve_time_s")
             ok = bool(sol.converged)

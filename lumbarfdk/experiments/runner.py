@@ -207,6 +207,7 @@ class Plan:
     nodes: dict[str, Node] = field(default_factory=dict)
     sweeps: dict = field(default_factory=dict)  # (case, sweep) -> {"parameters": [...], "base": {...}, "units": ...}
     cases: dict = field(default_factory=dict)  # case -> {"method", "stiffness", "posture", "model"}
+    compiled: bool = False  # coupled points evaluate the equilibrium Jacobian as compiled C
 
     @property
     def name(self) -> str:
@@ -282,6 +283,7 @@ class _CaseBase:
         self.stiffness = resolve_stiffness(case.stiffness if case.stiffness is not None else exp.stiffness, bd,
                                            pre + "stiffness")
         self.warm = exp.warm_start and self.method in WARM_START_METHODS
+        self.compiled = plan.compiled and self.method == "coupled"
         self.sweeps = case.sweeps if case.sweeps is not None else exp.sweeps
         self.sweeps_field = (pre + "sweeps") if case.sweeps is not None else (
             f"sweeps (case {case.label!r})" if ci is not None else "sweeps")
@@ -321,13 +323,16 @@ class _CaseBase:
                 stiffness = stiffness.with_terms(terms, units=units, name=f"{stiffness.name}[{', '.join(label)}]")
         except ValueError as exc:
             raise ConfigError(f"{field} = {values}: {exc}") from None
-        return {
+        spec = {
             "model": self.model,
             "method": self.method,
             "formulation": dict(self.formulation),
             "posture": posture.to_dict(),
             "stiffness": stiffness.to_dict(),
         }
+        if self.compiled:  # in the spec, so in the point's id
+            spec["compiled"] = True
+        return spec
 
 
 def _snap(values: list[float], base: float | None) -> list[float]:
@@ -359,10 +364,12 @@ def _input_columns(spec: dict, extra_terms: Iterable[tuple[str, int, int, str]])
     return cols
 
 
-def plan(experiment: Experiment, base_dir: Path | None = None) -> Plan:
+def plan(experiment: Experiment, base_dir: Path | None = None, compiled: bool = False) -> Plan:
     """Resolve every case and sweep into rows and nodes; every bad input raises ConfigError here,
-    before anything is written."""
-    pl = Plan(experiment, base_dir)
+    before anything is written. ``compiled``: the ``coupled`` points evaluate the equilibrium
+    Jacobian as compiled C (:mod:`lumbarfdk.fdk.compiled`; the same solutions to ~1e-12, other
+    point ids)."""
+    pl = Plan(experiment, base_dir, compiled=bool(compiled))
     cases = experiment.cases or [Case(label="base")]
     for ci, case in enumerate(cases):
         cb = _CaseBase(pl, case, ci if experiment.cases else None)
@@ -464,9 +471,9 @@ def _topological(preds: list[int | None]) -> list[int]:
     return out
 
 
-def load_plan(path: str | Path) -> Plan:
+def load_plan(path: str | Path, compiled: bool = False) -> Plan:
     exp, base_dir = load_experiment(path)
-    return plan(exp, base_dir)
+    return plan(exp, base_dir, compiled)
 
 
 # =========================================================================== point store
@@ -876,11 +883,12 @@ def make_executor(kind: str = "process", jobs: int | None = None, scheduler: str
 
 def run(config, out, *, executor: str = "process", jobs: int | None = None, scheduler: str | None = None,
         client=None, resume: bool = False, force: bool = False, progress: bool = True,
-        figure: bool = True, store_dir: str | Path | None = None) -> RunResult:
-    """Run one experiment (a path, a dict or an :class:`Experiment`) into ``out``."""
+        figure: bool = True, store_dir: str | Path | None = None, compiled: bool = False) -> RunResult:
+    """Run one experiment (a path, a dict, an :class:`Experiment` or a :class:`Plan`) into
+    ``out``; ``compiled``: see :func:`plan` (a given Plan keeps its own)."""
     t0 = time.perf_counter()
     _thread_policy()
-    pl = _as_plan(config)
+    pl = _as_plan(config, compiled)
     out = Path(out)
     prepare_out(out, resume, force, [pl.name])
     store = PointStore(store_dir or out / POINTS_DIR)
@@ -897,16 +905,16 @@ def _thread_policy():
     worker_environment()
 
 
-def _as_plan(config) -> Plan:
+def _as_plan(config, compiled: bool = False) -> Plan:
     if isinstance(config, Plan):
         return config
     if isinstance(config, Experiment):
-        return plan(config, None)
+        return plan(config, None, compiled)
     if isinstance(config, dict):
         from lumbarfdk.experiments.schema import validate_experiment
 
-        return plan(validate_experiment(config), None)
-    return load_plan(config)
+        return plan(validate_experiment(config), None, compiled)
+    return load_plan(config, compiled)
 
 
 # =========================================================================== reproduce
@@ -929,7 +937,8 @@ def experiments_dir(path: str | Path | None = None) -> Path:
     return p
 
 
-def paper_plans(experiments: str | Path | None = None, only: Iterable[str] | None = None) -> list[Plan]:
+def paper_plans(experiments: str | Path | None = None, only: Iterable[str] | None = None,
+                compiled: bool = False) -> list[Plan]:
     d = experiments_dir(experiments)
     names = list(only) if only else list(PAPER_EXPERIMENTS)
     unknown = [n for n in names if n not in PAPER_EXPERIMENTS]
@@ -940,7 +949,7 @@ def paper_plans(experiments: str | Path | None = None, only: Iterable[str] | Non
         p = d / f"{n}.yaml"
         if not p.is_file():
             raise ConfigError(f"experiment config {str(p)!r} is missing")
-        plans.append(load_plan(p))
+        plans.append(load_plan(p, compiled))
     return plans
 
 
@@ -973,12 +982,13 @@ def run_many(plans: list[Plan], out: Path, *, executor="process", jobs=None, sch
 
 
 def reproduce(out, *, experiments=None, only=None, executor="process", jobs=None, scheduler=None, client=None,
-              resume=False, force=False, progress=True) -> dict:
-    """Run every paper experiment into ``out``: figures, tables, ``paper_table.md``, ``report.md``."""
+              resume=False, force=False, progress=True, compiled=False) -> dict:
+    """Run every paper experiment into ``out``: figures, tables, ``paper_table.md``, ``report.md``.
+    ``compiled``: see :func:`plan`."""
     from lumbarfdk.experiments import report
 
     t0 = time.perf_counter()
-    plans = paper_plans(experiments, only)  # every config validated before anything is written
+    plans = paper_plans(experiments, only, compiled)  # every config validated before anything is written
     out = Path(out)
     finished, stats, info, store = run_many(plans, out, executor=executor, jobs=jobs, scheduler=scheduler,
                                             client=client, resume=resume, force=force, progress=progress)

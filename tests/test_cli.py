@@ -122,7 +122,8 @@ def test_plot_model_writes_a_picture(tmp_path, in_process):
 
 
 def test_no_third_party_banner():
-    """The paper loop's QP solver (qpOASES) prints a licence banner; it reaches neither stream."""
+    """No third-party banner on either stream (the paper loop's QP solver was qpOASES, which
+    prints its licence on stdout; DAQP prints nothing)."""
     out = run("solve", "--posture", "flexion_22", "--stiffness", "uncoupled", "--method", "paper")
     assert out.returncode == 0, out.stderr
     assert "converged" in out.stdout

@@ -117,6 +117,9 @@ class Equilibrium:
             "t12l1_generalized_forces", args, [tau_m12, tau_b12, tau_e12, g12], names,
             ["tau_muscle", "tau_bushing", "tau_loads", "gravity"],
         )
+        # M_T alone (gravity and loads, no muscle term): all the paper's angle loop needs, ~20x
+        # cheaper than `parts`.
+        self.total_torque = ca.Function("total_torque_needed", [x, p], [m_total], ["x", "p"], ["m_total"])
         self.disc_loads = disc_load_function()
         self.parts = ca.Function(
             "generalized_forces",

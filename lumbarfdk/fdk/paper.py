@@ -31,7 +31,6 @@ import time
 import casadi as ca
 import numpy as np
 
-from lumbarfdk._quiet import c_stdout_silenced
 from lumbarfdk.fdk import formulation as fm
 from lumbarfdk.fdk.coupled import finish_solution
 from lumbarfdk.fdk.equilibrium import Equilibrium
@@ -68,9 +67,10 @@ class PaperSolver:
         n = nm + n_t + n_r
         H = ca.DM(np.diag(np.concatenate([2 * np.ones(nm + n_t), 2 * RESERVE_WEIGHT * np.ones(n_r)])))
         A_sp = ca.Sparsity.dense(n_free, n)
-        with c_stdout_silenced():  # qpOASES prints its licence banner on stdout
-            solver = ca.conic("static_optimization", "qpoases", {"h": H.sparsity(), "a": A_sp},
-                              {"printLevel": "none", "error_on_fail": False})
+        # DAQP, a dual active-set method for dense QPs: the exact solution, like the qpOASES used
+        # before (activations within 2e-13, actuator forces within 5e-11 N at flexion_45), in
+        # a third of the time (3.4 against 12.5 ms per QP), and without a licence banner.
+        solver = ca.conic("static_optimization", "daqp", {"h": H.sparsity(), "a": A_sp}, {"error_on_fail": False})
         self._qp[key] = (solver, H, is_t, n_t, n_r)
         return self._qp[key]
 
@@ -89,8 +89,7 @@ class PaperSolver:
         A = np.hstack([B, act, res])
         lbx = np.concatenate([np.zeros(nm), -np.inf * np.ones(n_t + n_r)])
         ubx = np.concatenate([np.ones(nm), np.inf * np.ones(n_t + n_r)])
-        with c_stdout_silenced():  # qpOASES prints its licence banner on stdout
-            sol = solver(h=H, g=np.zeros(A.shape[1]), a=A, lba=-c, uba=-c, lbx=lbx, ubx=ubx)
+        sol = solver(h=H, g=np.zeros(A.shape[1]), a=A, lba=-c, uba=-c, lbx=lbx, ubx=ubx)
         z = np.asarray(sol["x"]).ravel()
         a = np.clip(z[:nm], 0.0, 1.0)  # a QP solver can return -1e-46 for a bound
         f_act = np.zeros(free.size)
@@ -105,7 +104,7 @@ class PaperSolver:
         x = x.copy()
         ratios = {}
         for sweep in range(1, 200):
-            m_total = np.asarray(self.eq.parts(x, np.zeros(self.model.n_muscles), k, p)[4]).ravel()
+            m_total = np.asarray(self.eq.total_torque(x, p)).ravel()
             x_old = x.copy()
             for ax, total in zip(axes, theta):
                 j = fm.AXES.index(ax)

@@ -140,7 +140,7 @@ class PaperSolver:
         for cycle in range(1, self.max_cycles + 1):
             x, ratios, sweeps = self.angle_loop(x, k, p, axes, theta, K)
             a, f_act, reserve, qp_ok = self._static_optimization(x, k, p, fm.balanced_mask())
-            tau_b = np.asarray(self.eq.parts(x, a, k, p)[1]).ravel()
+            tau_b = -np.concatenate([K[i] @ x[6 * i : 6 * i + 6] for i in range(5)])  # bushings, -K x per level
             cycles.append(
                 {
                     "cycle": cycle,

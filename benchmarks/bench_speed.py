@@ -6,7 +6,8 @@ Prints, measured in this run on this machine:
 * the first solve of a second formulation (flexion with a lateral bend), including its problem;
 * warm ``coupled`` solves: median and max over the four paper cases (each re-solved after a
   +1 % change of L4-L5 k33, as a stiffness sweep does) and over a flexion sweep (L1-S1 flexion
-  14 -> 16 deg in 0.25 deg steps, each point warm-started from the previous one); the time is
+  14 -> 16 deg in 0.25 deg steps, each point warm-started from the previous one, from the third
+  on from the secant step through the last two, where the solver does that); the time is
   the whole ``solve`` call (IPOPT and the evaluation of every reported load) and IPOPT's share;
 * the ``paper`` nested loop on the same functions for the four cases, and the ratio;
 * the peak memory of this process.

@@ -74,7 +74,7 @@ from typing import Iterable, Sequence
 import casadi as ca
 import numpy as np
 
-from lumbarfdk.fdk.compact import C_CHUNKS, MuscleTerms, muscle_chunks
+from lumbarfdk.fdk.compact import C_CHUNKS, MuscleTerms, muscle_chunks, random_stiffness
 from lumbarfdk.model.urdf_builder import AXES, LEVELS
 
 __all__ = [
@@ -324,16 +324,9 @@ def _called_sx(f: ca.Function) -> list:
 def _random_point(rng, lo, hi, nm):
     x = 0.5 * rng.uniform(lo, hi)
     a = rng.uniform(0.0, 1.0, nm)
-    k = np.zeros((5, 6, 6))
-    for i in range(5):
-        m = rng.normal(size=(6, 6))
-        k[i] = m @ m.T + 6 * np.eye(6)
-    k[:, :3, :3] *= 1e2
-    k[:, 3:, 3:] *= 1e5
-    k[:, :3, 3:] *= 1e3
-    k[:, 3:, :3] *= 1e3
+    k = random_stiffness(rng)
     p = np.array([rng.uniform(-0.1, 0.2), rng.uniform(-0.1, 0.3), rng.uniform(0, 150), rng.uniform(0, 5)])
-    return x, a, k.reshape(-1), p
+    return x, a, k, p
 
 
 _COMPACT_CACHE: dict = {}

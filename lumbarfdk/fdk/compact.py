@@ -74,3 +74,18 @@ class MuscleTerms:
     def length_direction(self, idx, v) -> ca.SX:
         """``dl[idx]/dq @ v`` at a held Abdomen angle (= -moment arms[idx] @ v)."""
         return ca.substitute(ca.jtimes(self.lengths_held[idx], self.q, v), self._held, self._value)
+
+
+def random_stiffness(rng) -> np.ndarray:
+    """Five random symmetric positive definite 6x6 bushing matrices with SI magnitudes and
+    couplings (180, row-major per level): test points for checking compact functions against
+    the virtual machine's."""
+    k = np.zeros((5, 6, 6))
+    for i in range(5):
+        m = rng.normal(size=(6, 6))
+        k[i] = m @ m.T + 6 * np.eye(6)
+    k[:, :3, :3] *= 1e2
+    k[:, 3:, 3:] *= 1e5
+    k[:, :3, 3:] *= 1e3
+    k[:, 3:, :3] *= 1e3
+    return k.reshape(-1)

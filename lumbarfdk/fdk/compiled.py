@@ -39,7 +39,7 @@ import casadi as ca
 import numpy as np
 
 from lumbarfdk.fdk import compact
-from lumbarfdk.fdk.compact import MuscleTerms, muscle_chunks
+from lumbarfdk.fdk.compact import MuscleTerms, muscle_chunks, random_stiffness
 
 # Measured on the 2-core machine (benchmarks/bench_compiled.py, the sagittal Jacobian, machine
 # shared): -O0 compiles in 16 s and runs no faster than the VM (9.5 vs 10.8 ms per call); -O1
@@ -294,15 +294,8 @@ def random_points(model, n: int, seed: int) -> list[tuple]:
     lo, hi = model.coordinate_limits()
     points = []
     for _ in range(n):
-        k = np.zeros((5, 6, 6))
-        for i in range(5):  # symmetric positive definite, SI magnitudes with couplings
-            m = rng.normal(size=(6, 6))
-            k[i] = m @ m.T + 6 * np.eye(6)
-        k[:, :3, :3] *= 1e2
-        k[:, 3:, 3:] *= 1e5
-        k[:, :3, 3:] *= 1e3
-        k[:, 3:, :3] *= 1e3
+        k = random_stiffness(rng)
         p = np.array([rng.uniform(-0.1, 0.2), rng.uniform(-0.1, 0.3), rng.uniform(0, 150), rng.uniform(0, 5),
                       rng.uniform(0.2, 0.5), rng.uniform(0.0, 0.6), rng.uniform(0, 10), rng.uniform(0, 10), 1.0, 0.0])
-        points.append((0.5 * rng.uniform(lo, hi), rng.uniform(0.0, 1.0, model.n_muscles), k.reshape(-1), p))
+        points.append((0.5 * rng.uniform(lo, hi), rng.uniform(0.0, 1.0, model.n_muscles), k, p))
     return points

@@ -182,15 +182,21 @@ def stiffness_from_args(args, model=None):
 NOT_CONVERGED_EXIT = 3  # `lumbarfdk solve`: the solution does not satisfy equilibrium, the rule or the angle sums
 
 
+def _compiled_flag(args) -> bool:
+    """``--compiled``, checked against ``--method`` (only ``coupled`` has a compiled Jacobian)."""
+    compiled = bool(getattr(args, "compiled", False))
+    if compiled and args.method != "coupled":
+        raise UserError(f"--compiled: only --method coupled has a compiled Jacobian (got {args.method!r})")
+    return compiled
+
+
 def _solve_from_args(args):
     from lumbarfdk.fdk import METHODS, solve
 
     posture = posture_from_args(args)
     if args.method not in METHODS:
         raise UserError(f"--method {args.method!r}: allowed values are {', '.join(METHODS)}")
-    compiled = getattr(args, "compiled", False)
-    if compiled and args.method != "coupled":
-        raise UserError(f"--compiled: only --method coupled has a compiled Jacobian (got {args.method!r})")
+    compiled = _compiled_flag(args)
     model = _load_model(args)
     stiffness = stiffness_from_args(args, model)
     from lumbarfdk.fdk.compiled import CompileError
@@ -290,8 +296,7 @@ def cmd_validate(args):
     out = Path(args.out)
     if out.exists() and any(out.iterdir()):
         raise UserError(f"--out {out}: exists and is not empty (choose a new directory)")
-    if args.compiled and args.method != "coupled":
-        raise UserError(f"--compiled: only --method coupled has a compiled Jacobian (got {args.method!r})")
+    _compiled_flag(args)
     tasks = [t.strip() for t in args.tasks.split(",") if t.strip()] if args.tasks else None
     from lumbarfdk.fdk.compiled import CompileError
 

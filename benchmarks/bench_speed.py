@@ -1,140 +1,170 @@
-"""Speed of one FDK solve, as a user meets it (issue: solve at the speed of compiled code).
+"""Issue 19's table: the fast path (the default) side by side with the reference path.
 
-Prints, measured in this run on this machine:
+Prints, measured in this run on this machine, one row per aim of the issue, each as
+reference / fast and their ratio (the two are run alternately, in the same conditions):
 
-* a cold solve in a new process (model load + building the problem + the solve), wall time;
-* the first solve of a second formulation (flexion with a lateral bend), including its problem;
-* warm ``coupled`` solves: median and max over the four paper cases (each re-solved after a
-  +1 % change of L4-L5 k33, as a stiffness sweep does) and over a flexion sweep (L1-S1 flexion
-  14 -> 16 deg in 0.25 deg steps, each point warm-started from the previous one, from the third
-  on from the secant step through the last two, where the solver does that); the time is
-  the whole ``solve`` call (IPOPT and the evaluation of every reported load) and IPOPT's share;
-* the ``paper`` nested loop on the same functions for the four cases, and the ratio;
-* the peak memory of this process.
+* warm ``coupled`` solve over an 8-point flexion sweep (L1-S1 flexion 14 -> 16 deg in 0.25 deg
+  steps, each point warm-started from the previous one): median / max of the whole ``solve``
+  call, and IPOPT's iterations per point (same process);
+* ``lumbarfdk solve --json`` in a new process, the cache warm (median of ``--repeats``);
+* the one-time build of the fast path's cached functions (a new process, an empty cache
+  directory); with ``--compile`` also the one-time compile of its C library (minutes);
+* ``lumbarfdk reproduce --executor serial`` (``--skip-reproduce`` leaves it out: 1-2 min each);
+* ``lumbarfdk validate`` over the whole catalogue, ``--mechanics paper`` and ``validated``;
+* ``lumbarfdk solve --batch`` of 100 postures (25 flexions 2-50 deg x 4 hand loads 0-10 kg
+  per hand) in one process;
+* the test suite is not timed here (``./test.sh`` prints its own time; the README gives the
+  fresh-clone figure of ``.ci/run``).
 
-    python benchmarks/bench_speed.py [--repeats 3] [--skip-cold]
+    python benchmarks/bench_speed.py [--repeats 3] [--skip-reproduce] [--compile]
 
-Only the public API is used, so the same script times an older checkout
-(``PYTHONPATH=<old tree> python benchmarks/bench_speed.py``) for before/after figures.
+The reference path is ``--reference`` on the command line and ``reference=True`` in Python.
+Where the time of a fast solve goes (kernels, linear algebra, the rest):
+``benchmarks/bench_fast_path.py``.
 """
 
 from __future__ import annotations
 
 import argparse
-import resource
+import os
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
 
-CASES = [("flexion_22", "coupled"), ("flexion_22", "uncoupled"), ("flexion_45", "coupled"), ("flexion_45", "uncoupled")]
-
-COLD = """
+AIMS = {"warm": "<= 20 / <= 50 ms", "process": "<= 1.5 s", "build": "<= 2 min, cached", "reproduce": "<= 15 s",
+        "validate": "<= 20 s", "batch": "<= 10 s"}
+FLEXIONS = [2.0 * i for i in range(1, 26)]  # deg
+HAND_LOADS = [0.0, 2.5, 5.0, 10.0]  # kg per hand
+BUILD = """
 import time
-t0 = time.perf_counter()
 import lumbarfdk
-from lumbarfdk.joints import Stiffness
-from lumbarfdk.fdk import solve
-from lumbarfdk.posture import Posture
+from lumbarfdk.fdk.fast_solver import compiled_lengths, serialized_lengths
 model = lumbarfdk.load_model()
-t1 = time.perf_counter()
-sol = solve(model, Posture.preset("flexion_22"), Stiffness.preset("coupled"), "coupled")
-t2 = time.perf_counter()
-assert sol.converged
-print(f"{t1 - t0:.3f} {t2 - t1:.3f}")
+t0 = time.perf_counter()
+{call}(model)
+print(f"{{time.perf_counter() - t0:.3f}}")
 """
 
 
-def peak_mb() -> float:
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-
-
-def timed(s, posture, stiffness, warm):
+def lumbarfdk_cli(*args, env=None) -> float:
+    """Wall seconds of one ``lumbarfdk`` command in a new process."""
     t0 = time.perf_counter()
-    sol = s.solve(posture, stiffness, warm_start=warm)
-    return time.perf_counter() - t0, sol
+    proc = subprocess.run([sys.executable, "-m", "lumbarfdk.cli", *args], capture_output=True, text=True, env=env)
+    wall = time.perf_counter() - t0
+    if proc.returncode not in (0, 3):  # 3: some solve did not converge (reported, not an error)
+        raise RuntimeError(f"lumbarfdk {' '.join(args)} failed ({proc.returncode}):\n{proc.stderr[-2000:]}")
+    return wall
 
 
-def cold_process(repeats: int) -> None:
-    walls, parts = [], []
+def paired(run, repeats: int) -> tuple[list, list]:
+    """``run(reference: bool) -> seconds``, alternated: reference, fast, reference, fast, ..."""
+    ref, fast = [], []
     for _ in range(repeats):
+        ref.append(run(True))
+        fast.append(run(False))
+    return ref, fast
+
+
+def row(name: str, ref: float, fast: float, aim: str, unit: str = "s", extra: str = "") -> None:
+    scale, fmt = (1e3, "{:9.0f} ms") if unit == "ms" else (1.0, "{:9.2f} s ")
+    print(f"{name:<44s} {fmt.format(ref * scale)} {fmt.format(fast * scale)} {ref / fast:7.2f}x   {aim:<18s} {extra}")
+
+
+def warm_sweep(reference: bool):
+    import lumbarfdk
+    from lumbarfdk.fdk import solver
+    from lumbarfdk.joints import Stiffness
+    from lumbarfdk.posture import Posture
+
+    model = lumbarfdk.load_model()
+    s, stiff, start = solver(model, "coupled", reference=reference), Stiffness.preset("coupled"), Posture.preset("flexion_22")
+    s.solve(start.with_values(l1s1_flexion_deg=14.0), stiff)
+    times, its, compressions = [], [], []
+    for deg in np.arange(14.25, 16.0001, 0.25):
         t0 = time.perf_counter()
-        out = subprocess.run([sys.executable, "-c", COLD], capture_output=True, text=True, check=True).stdout
-        walls.append(time.perf_counter() - t0)
-        parts.append([float(v) for v in out.split()])
-    load, solve = np.median(np.array(parts), axis=0)
-    print(f"cold solve in a new process (flexion_22 coupled), median of {repeats}: {statistics.median(walls):.2f} s wall "
-          f"(import + model load {load:.2f} s, building the problem + solve {solve:.2f} s)")
+        sol = s.solve(start.with_values(l1s1_flexion_deg=float(deg)), stiff, warm_start=True)
+        times.append(time.perf_counter() - t0)
+        assert sol.converged, sol.message
+        its.append(sol.iterations)
+        compressions.append(sol.compression_N["L4-L5"])
+    return times, its, np.array(compressions)
+
+
+def batch_file(directory: Path) -> Path:
+    path = directory / "postures.csv"
+    lines = ["name,l1s1_flexion,hand_load"] + [f"f{f:g}_h{h:g},{f},{h}" for h in HAND_LOADS for f in FLEXIONS]
+    path.write_text("\n".join(lines) + "\n")
+    return path
 
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--repeats", type=int, default=3)
-    ap.add_argument("--skip-cold", action="store_true", help="do not time the cold solve in a new process")
+    ap.add_argument("--repeats", type=int, default=3, help="new-process solves per path (median)")
+    ap.add_argument("--skip-reproduce", action="store_true", help="leave out the serial reproduce (1-2 min per path)")
+    ap.add_argument("--compile", action="store_true", help="also time the one-time compile of the fast path's C "
+                                                            "library (minutes, into a temporary cache)")
     args = ap.parse_args()
-    if not args.skip_cold:
-        cold_process(args.repeats)
+    print(f"{'':<44s} {'reference':>12s} {'fast':>12s} {'ref/fast':>8s}   {'aim':<18s}")
 
-    import lumbarfdk
-    from lumbarfdk.joints import Stiffness
-    from lumbarfdk.fdk import solver
-    from lumbarfdk.posture import Posture
+    # 1. warm solves (this process; the reference's sweep first, then the fast path's)
+    (rt, rit, rc), (ft, fit, fc) = warm_sweep(True), warm_sweep(False)
+    row("warm coupled solve, 8-point sweep, median", statistics.median(rt), statistics.median(ft), AIMS["warm"], "ms",
+        f"IPOPT iterations per point {int(np.median(rit))} / {int(np.median(fit))}")
+    row("warm coupled solve, 8-point sweep, max", max(rt), max(ft), "", "ms",
+        f"L4-L5 compression, largest difference {np.max(np.abs(rc - fc)):.1e} N")
 
-    model = lumbarfdk.load_model()
-    coupled, paper = solver(model, "coupled"), solver(model, "paper")
-    t0 = time.perf_counter()
-    coupled.solve(Posture.preset("flexion_22"), Stiffness.preset("coupled"))
-    print(f"first coupled solve in this process, including building the problem: {time.perf_counter() - t0:.2f} s")
-    t0 = time.perf_counter()  # a second formulation (bend among the rule axes): another problem of the same model
-    sol = coupled.solve(Posture.preset("flexion_22").with_values(lateral_bend_deg=5.0), Stiffness.preset("coupled"))
-    print(f"first solve of a second formulation (flexion + 5 deg bend), including building its problem: "
-          f"{time.perf_counter() - t0:.2f} s ({'converged' if sol.converged else 'NOT converged'})")
+    # 2. a new process, cache warm (a first run of each fills the cache)
+    with tempfile.TemporaryDirectory() as tmp:
+        def solve_process(reference):
+            return lumbarfdk_cli("solve", "--json", *(["--reference"] if reference else []))
+        solve_process(False)
+        ref, fast = paired(solve_process, args.repeats)
+        row("`lumbarfdk solve` in a new process, cache warm", statistics.median(ref), statistics.median(fast),
+            AIMS["process"], extra=f"median of {args.repeats}")
 
-    warm_case, warm_ipopt, paper_t, rows = [], [], [], []
-    for posture_name, stiff_name in CASES:
-        posture, base = Posture.preset(posture_name), Stiffness.preset(stiff_name)
-        k33 = base.term("L4-L5", "k33", units="published")
-        tw, ti, tp, its = [], [], [], []
-        for r in range(args.repeats):
-            timed(coupled, posture, base, False)  # the converged start of the warm solve
-            nxt = base.with_terms({"L4-L5": {"k33": k33 * (1.01 + 0.001 * r)}}, units="published")
-            t, sol = timed(coupled, posture, nxt, True)
-            assert sol.converged, sol.message
-            tw.append(t)
-            ti.append(sol.solve_time_s)
-            its.append(sol.iterations)
-            t, sol = timed(paper, posture, base, False)
-            tp.append(t)
-        warm_case += tw
-        warm_ipopt += ti
-        paper_t += tp
-        rows.append((f"{posture_name} {stiff_name}", statistics.median(tw), statistics.median(ti), int(np.median(its)),
-                     statistics.median(tp)))
+        # 3. one-time builds into an empty cache
+        env = {**os.environ, "LUMBARFDK_CACHE_DIR": str(Path(tmp) / "cache")}
+        out = subprocess.run([sys.executable, "-c", BUILD.format(call="serialized_lengths")], capture_output=True,
+                             text=True, env=env, check=True).stdout
+        print(f"{'one-time build of the cached fast-path functions':<44s} {'-':>12s} {float(out.split()[-1]):10.2f} s "
+              f"{'':8s}   {AIMS['build']:<18s} (the VM's; nothing is compiled by default)")
+        if args.compile:
+            out = subprocess.run([sys.executable, "-c", BUILD.format(call="compiled_lengths")], capture_output=True,
+                                 text=True, env=env, check=True).stdout
+            print(f"{'one-time compile of the fast-path C library':<44s} {'-':>12s} {float(out.split()[-1]):10.1f} s "
+                  f"{'':8s}   {AIMS['build']:<18s} (--compiled only)")
 
-    sweep, sweep_ipopt, sweep_its = [], [], []
-    stiff = Stiffness.preset("coupled")
-    start = Posture.preset("flexion_22")
-    coupled.solve(start.with_values(l1s1_flexion_deg=14.0), stiff)
-    for deg in np.arange(14.25, 16.0001, 0.25):
-        t, sol = timed(coupled, start.with_values(l1s1_flexion_deg=float(deg)), stiff, True)
-        assert sol.converged, sol.message
-        sweep.append(t)
-        sweep_ipopt.append(sol.solve_time_s)
-        sweep_its.append(sol.iterations)
+        # 4. reproduce, serial
+        if not args.skip_reproduce:
+            def reproduce(reference):
+                out_dir = tempfile.mkdtemp(dir=tmp)
+                return lumbarfdk_cli("reproduce", "--executor", "serial", "--quiet", "--out", out_dir,
+                                     *(["--reference"] if reference else []))
+            ref, fast = paired(reproduce, 1)
+            row("`lumbarfdk reproduce`, serial", ref[0], fast[0], AIMS["reproduce"])
 
-    print(f"\n{'case':<22s} {'warm coupled (ms)':>18s} {'of it IPOPT':>12s} {'it':>4s} {'paper loop (ms)':>16s} {'paper/coupled':>14s}")
-    for name, w, i, it, p in rows:
-        print(f"{name:<22s} {1e3 * w:18.1f} {1e3 * i:12.1f} {it:4d} {1e3 * p:16.1f} {p / w:13.2f}x")
-    print(f"{'flexion sweep (8 pts)':<22s} {1e3 * statistics.median(sweep):18.1f} {1e3 * statistics.median(sweep_ipopt):12.1f} "
-          f"{int(np.median(sweep_its)):4d}")
-    allw = warm_case + sweep
-    print(f"\nwarm coupled solve, all {len(allw)}: median {1e3 * statistics.median(allw):.1f} ms, max {1e3 * max(allw):.1f} ms "
-          f"(IPOPT alone: median {1e3 * statistics.median(warm_ipopt + sweep_ipopt):.1f} ms)")
-    print(f"paper loop, four cases: median {1e3 * statistics.median(paper_t):.1f} ms; "
-          f"ratio paper / warm coupled (medians) {statistics.median(paper_t) / statistics.median(warm_case):.2f}x")
-    print(f"peak memory (max RSS of this process): {peak_mb():.0f} MB")
+        # 5. validate, whole catalogue
+        for mechanics in ("paper", "validated"):
+            def validate(reference):
+                out_dir = Path(tempfile.mkdtemp(dir=tmp)) / "v"
+                return lumbarfdk_cli("validate", "--mechanics", mechanics, "--out", str(out_dir),
+                                     *(["--reference"] if reference else []))
+            ref, fast = paired(validate, 1)
+            row(f"`lumbarfdk validate --mechanics {mechanics}`", ref[0], fast[0], AIMS["validate"])
+
+        # 6. solve --batch of 100 postures
+        csv = batch_file(Path(tmp))
+
+        def batch(reference):
+            return lumbarfdk_cli("solve", "--batch", str(csv), "--json", *(["--reference"] if reference else []))
+        ref, fast = paired(batch, 1)
+        row("`lumbarfdk solve --batch` of 100 postures", ref[0], fast[0], AIMS["batch"], extra="one process each")
+    print("test suite: not timed here (./test.sh prints its time; README: the fresh-clone figure of .ci/run)")
 
 
 if __name__ == "__main__":

@@ -189,6 +189,14 @@ def _compiled_flag(args) -> bool:
     return compiled
 
 
+def _reference_flag(args) -> bool:
+    """``--reference``, checked against ``--method`` (only ``coupled`` has two paths)."""
+    reference = bool(getattr(args, "reference", False))
+    if reference and args.method != "coupled":
+        raise UserError(f"--reference: only --method coupled has a fast and a reference path (got {args.method!r})")
+    return reference
+
+
 def _apply_mechanics(args):
     """Fill --stiffness/--rule/--t12l1/--iap-model from --mechanics where not given (one place,
     lumbarfdk.mechanics); record what was resolved on ``args.mechanics_record``."""
@@ -222,7 +230,7 @@ def _solve_from_args(args, model=None, warm_start=False):
     posture = posture_from_args(args)
     if args.method not in METHODS:
         raise UserError(f"--method {args.method!r}: allowed values are {', '.join(METHODS)}")
-    compiled = _compiled_flag(args)
+    compiled, reference = _compiled_flag(args), _reference_flag(args)
     from lumbarfdk.scenarios.cli import solve_extras
     from lumbarfdk.scenarios.spec import apply_level_stiffness
 
@@ -234,7 +242,7 @@ def _solve_from_args(args, model=None, warm_start=False):
     try:
         with c_stdout_to_stderr():
             sol = solve(model, posture, stiffness, method=args.method, rule=args.rule, t12l1=args.t12l1,
-                        compiled=compiled, fuse=fuse, warm_start=warm_start)
+                        compiled=compiled, reference=reference, fuse=fuse, warm_start=warm_start)
     except CompileError as exc:
         raise UserError(str(exc)) from exc
     return model, sol
@@ -355,13 +363,15 @@ def cmd_validate(args):
     if out.exists() and any(out.iterdir()):
         raise UserError(f"--out {out}: exists and is not empty (choose a new directory)")
     _compiled_flag(args)
+    _reference_flag(args)
     tasks = [t.strip() for t in args.tasks.split(",") if t.strip()] if args.tasks else None
     from lumbarfdk.fdk.compiled import CompileError
 
     try:
         with c_stdout_to_stderr():
             res = run_validation(stiffness_name=args.stiffness, method=args.method, rule=args.rule, tasks=tasks,
-                                 iap_model=args.iap_model, compiled=args.compiled, muscle_strength=args.muscle_strength)
+                                 iap_model=args.iap_model, compiled=args.compiled, muscle_strength=args.muscle_strength,
+                                 reference=args.reference)
     except CompileError as exc:
         raise UserError(str(exc)) from exc
     write_outputs(res, out)
@@ -501,10 +511,14 @@ def cmd_uncertainty(args):
 
 
 # ------------------------------------------------------------------------------ parser
-COMPILED_HELP = ("(--method coupled) evaluate IPOPT's equilibrium Jacobian as compiled C: the same solution, "
-                 "each Jacobian call about 1.8x faster; the first use per model and formulation family (sagittal, "
-                 "3-D) compiles it once (1-1.5 min with gcc -O1; CC and LUMBARFDK_CFLAGS override) and caches it "
-                 "in $LUMBARFDK_CACHE_DIR, else $XDG_CACHE_HOME/lumbarfdk or ~/.cache/lumbarfdk")
+COMPILED_HELP = ("(--method coupled) evaluate the path's derivatives as compiled C: the same solution; the fast "
+                 "path's length kernels (compiled once per model and installed version), or with --reference the "
+                 "reference's equilibrium Jacobian (once per formulation family); CC and LUMBARFDK_CFLAGS override "
+                 "gcc -O1; cached in $LUMBARFDK_CACHE_DIR, else $XDG_CACHE_HOME/lumbarfdk or ~/.cache/lumbarfdk "
+                 "(docs/performance.md gives the compile times)")
+REFERENCE_HELP = ("(--method coupled) solve on the reference path: the flat SX NLP with IPOPT's L-BFGS Hessian, "
+                  "instead of the default fast path (structured muscle-path kernels, exact Hessian); the same "
+                  "solution within the solver's tolerance")
 SOLVE_DEFAULTS = {"posture": "flexion_22", "stiffness": "coupled", "stiffness_file": None, "stiffness_reference": "joint",
                   "method": "coupled", "rule": "ratio-t", "t12l1": "locked"}
 SOLVE_DESTS = tuple(SOLVE_DEFAULTS) + tuple(POSTURE_FLAGS) + ("load_at", "mass", "height")
@@ -597,6 +611,7 @@ def build_parser():
 
     add_solve_flags(p)  # --fuse, --level-stiffness
     p.add_argument("--compiled", action="store_true", help=COMPILED_HELP)
+    p.add_argument("--reference", action="store_true", help=REFERENCE_HELP)
     p.add_argument("--json", action="store_true")
     p.add_argument("--out", default=None, metavar="DIR", help="also write DIR/solution.json (as --json) and DIR/solution.png "
                    "(the plot-solution figure); with --batch a FILE.jsonl (the JSON lines) or FILE.csv (the table)")
@@ -619,6 +634,7 @@ def build_parser():
     _muscle_strength_opt(p)
     p.add_argument("--tasks", default=None, help="comma-separated task names (default: the whole catalogue)")
     p.add_argument("--compiled", action="store_true", help=COMPILED_HELP)
+    p.add_argument("--reference", action="store_true", help=REFERENCE_HELP)
     p.set_defaults(func=cmd_validate)
 
     p = sub.add_parser("plot-solution", help="draw a solved pose: sagittal and frontal views, muscles coloured by "

@@ -90,13 +90,14 @@ def test_coupled_solve_with_compiled_jacobian_is_the_vm_solution(model, first_bu
     from lumbarfdk.posture import Posture
 
     vm = solutions["flexion_22", "coupled", "coupled"]
-    sol = solve(model, Posture.preset("flexion_22"), Stiffness.preset("coupled"), method="coupled", compiled=True)
+    sol = solve(model, Posture.preset("flexion_22"), Stiffness.preset("coupled"), method="coupled", compiled=True,
+                reference=True)
     assert sol.converged and vm.converged
     assert sol.compression_N["L4-L5"] == pytest.approx(L4L5_FLEXION_22_COUPLED_N, rel=1e-6)
     assert sol.compression_N["L4-L5"] == pytest.approx(vm.compression_N["L4-L5"], rel=1e-6)
     np.testing.assert_allclose(sol.x, vm.x, atol=1e-8)
     # the solve did go through the compiled library: IPOPT's dg/dw calls it
-    prob = solver(model, "coupled", compiled=True).problem(("rz",))
+    prob = solver(model, "coupled", compiled=True, reference=True).problem(("rz",))
     jw = prob._jac_g_w
     called = {jw.instruction_MX(i).which_function().name() for i in range(jw.n_instructions())
               if jw.instruction_id(i) == ca.OP_CALL}
@@ -154,8 +155,8 @@ def test_cli_and_validation_plumbing(model, capsys, tmp_path):
     assert "--compiled: only --method coupled" in capsys.readouterr().err
     assert main(["validate", "--compiled", "--method", "paper", "--out", str(tmp_path / "v")]) == 2
     assert "--compiled: only --method coupled" in capsys.readouterr().err
-    run.task_solver(model, "coupled", compiled=True)
-    solvers = [s for key, (_, s) in run._TASK_SOLVERS.items() if key[2]]  # key: (model, options, compiled, joints)
+    run.task_solver(model, "coupled", compiled=True, reference=True)
+    solvers = [s for key, (_, s) in run._TASK_SOLVERS.items() if key[2] and key[3]]  # (model, options, compiled, reference, joints)
     assert solvers and all(s.compiled for s in solvers)
 
 
@@ -174,7 +175,8 @@ def test_experiment_runner_solves_coupled_points_compiled(first_build, tmp_path)
               "sweeps": [{"label": "k33", "parameters": {"stiffness.L4-L5.k33": [500.0]}}]}
     tables = {}
     for flag in (False, True):
-        res = runner.run(config, tmp_path / str(flag), executor="serial", progress=False, figure=False, compiled=flag)
+        res = runner.run(config, tmp_path / str(flag), executor="serial", progress=False, figure=False, compiled=flag,
+                         reference=True)  # the reference path's compiled Jacobian (the fast path's: test_fast_path)
         rows = runner.read_csv(res.csv)
         assert [r["status"] for r in rows] == ["ok", "ok"]
         specs = [json.loads((res.out / "points" / f"{r['point_id']}.json").read_text())["spec"] for r in rows]

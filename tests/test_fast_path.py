@@ -148,12 +148,53 @@ def test_lagrangian_hessian_matches_differences_of_the_gradient(sagittal):
 @pytest.mark.parametrize("preset", ["coupled", "nonlinear"])
 def test_solutions_equal_the_reference(model, preset):
     posture, stiffness = Posture.preset("flexion_22"), Stiffness.preset(preset)
-    ref = solve(model, posture, stiffness)
-    fast = solve(model, posture, stiffness, structured=True)
+    ref = solve(model, posture, stiffness, reference=True)
+    fast = solve(model, posture, stiffness)  # the default path
+    assert "structured" in fast.formulation and "structured" not in ref.formulation
     assert ref.converged and fast.converged, fast.message
     assert np.max(np.abs(fast.x - ref.x)) < 1e-6  # rad / m: IPOPT's tolerance on the scaled problem
     assert np.max(np.abs(fast.activations - ref.activations)) < 1e-4
     assert abs(fast.ratio_t["rz"] - ref.ratio_t["rz"]) < 1e-5
+
+
+def test_validated_bend_and_a_fusion_equal_the_reference(model):
+    """The 3-D formulation (a lateral bend under `--mechanics validated`: nonlinear-uncoupled
+    joints with facets, the load-driven rule) and a fused level are on the fast path too."""
+    bend = Posture.preset("upright").with_values(lateral_bend_deg=10.0)
+    cases = [(bend, Stiffness.preset("nonlinear-uncoupled"), dict(rule="load-driven")),
+             (Posture.preset("flexion_22"), Stiffness.preset("coupled"), dict(fuse=("L4-L5",)))]
+    for posture, stiffness, kw in cases:
+        ref = solve(model, posture, stiffness, reference=True, **kw)
+        fast = solve(model, posture, stiffness, **kw)
+        assert ref.converged and fast.converged, (kw, fast.message)
+        assert np.max(np.abs(fast.x - ref.x)) < 1e-6, kw
+        for level in ref.compression_N:
+            assert fast.compression_N[level] == pytest.approx(ref.compression_N[level], rel=1e-5, abs=1e-3), (kw, level)
+
+
+def test_the_fast_path_is_the_default_and_the_reference_one_flag_away(model):
+    from lumbarfdk.fdk.coupled import CoupledSolver
+    from lumbarfdk.fdk.fast_solver import StructuredSolver
+
+    assert isinstance(solver(model, "coupled"), StructuredSolver)
+    assert type(solver(model, "coupled", reference=True)) is CoupledSolver
+    assert type(solver(model, "coupled", structured=False)) is CoupledSolver
+    with pytest.raises(ValueError, match="choose one path"):
+        solver(model, "coupled", structured=True, reference=True)
+    assert type(solver(model, "paper")).__name__ == "PaperSolver"  # other methods have one path
+
+
+def test_cli_reference_flag(capsys):
+    from lumbarfdk.cli import build_parser, main
+
+    for command in ("solve", "validate"):
+        assert build_parser().parse_args([command, "--reference"]).reference is True
+        assert build_parser().parse_args([command]).reference is False
+    for command in ("run", "reproduce"):
+        args = [command, "--out", "o", "--reference"] + (["x.yaml"] if command == "run" else [])
+        assert build_parser().parse_args(args).reference is True
+    assert main(["solve", "--reference", "--method", "paper"]) == 2
+    assert "--reference: only --method coupled" in capsys.readouterr().err
 
 
 def test_structured_needs_the_coupled_method(model):
@@ -198,6 +239,49 @@ def test_corrupt_or_stale_library_is_rebuilt_not_used(tmp_path, capsys):
     assert "compiling" in capsys.readouterr().err
     _probe(tmp_path, recipe="s" * 64)  # another recipe (code, model or compiler): its own library
     assert len(list(tmp_path.glob("*.so"))) == 2
+
+
+def _vm_probe(directory, recipe="v" * 64, built=None):
+    from lumbarfdk.fdk.fast_cache import cached_functions
+
+    def build():
+        if built is not None:
+            built.append(1)
+        return _small_functions()
+
+    f = cached_functions(recipe, build, ["fast_cache_probe"], directory=directory)
+    return np.asarray(f["fast_cache_probe"]([0.1, 0.2, 0.3])).ravel()
+
+
+def test_serialized_functions_are_built_once_and_a_corrupt_copy_is_rebuilt(tmp_path):
+    """The virtual machine's copy of the fast path's functions (``cached_functions``): built on
+    first use, loaded afterwards; a damaged file or a missing record is rebuilt, never loaded."""
+    built = []
+    assert np.allclose(_vm_probe(tmp_path, built=built), EXPECTED, rtol=1e-14) and built == [1]
+    assert np.allclose(_vm_probe(tmp_path, built=built), EXPECTED, rtol=1e-14) and built == [1]  # loaded
+    (path,) = tmp_path.glob("*.casadi")
+    path.write_bytes(path.read_bytes()[:100])  # truncated: would crash or fail the deserializer
+    assert np.allclose(_vm_probe(tmp_path, built=built), EXPECTED, rtol=1e-14) and built == [1, 1]
+    (record,) = tmp_path.glob("*.json")
+    record.unlink()
+    assert np.allclose(_vm_probe(tmp_path, built=built), EXPECTED, rtol=1e-14) and built == [1, 1, 1]
+    _vm_probe(tmp_path, recipe="w" * 64, built=built)  # another recipe: its own file
+    assert len(list(tmp_path.glob("*.casadi"))) == 2 and not list(tmp_path.glob("*.tmp"))
+
+
+def test_two_processes_serializing_at_once_share_one_file(tmp_path):
+    import subprocess
+    import sys
+
+    root = str(__import__("pathlib").Path(__file__).parents[1])
+    code = ("import sys; sys.path.insert(0, %r); import numpy as np; from tests.test_fast_path import _vm_probe, EXPECTED; "
+            "b = []; assert np.allclose(_vm_probe(%r, built=b), EXPECTED, rtol=1e-14); print(len(b))") % (root, str(tmp_path))
+    procs = [subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+             for _ in range(2)]
+    outs = [p.communicate() for p in procs]
+    assert all(p.returncode == 0 for p in procs), outs
+    assert sorted(o[0].strip() for o in outs) == ["0", "1"]  # the lock: one builds, the other waits and loads
+    assert len(list(tmp_path.glob("*.casadi"))) == 1 and not list(tmp_path.glob("*.tmp"))
 
 
 def test_two_processes_compiling_at_once_share_one_library(tmp_path):

@@ -171,14 +171,16 @@ def test_asymmetric_user_matrix_through_every_solver(model):
         assert abs(a.translation_mm["L4-L5"]["AP"] - b.translation_mm["L4-L5"]["AP"]) > 0.05, method
 
 
-def test_result_does_not_depend_on_earlier_solves(model):
+@pytest.mark.parametrize("reference", [False, True])
+def test_result_does_not_depend_on_earlier_solves(model, reference):
     from lumbarfdk.fdk.coupled import CoupledSolver
     from lumbarfdk.fdk.equilibrium import Equilibrium
+    from lumbarfdk.fdk.fast_solver import StructuredSolver
 
     s22 = Posture.preset("flexion_22")
-    solve(model, Posture.preset("flexion_45"), Stiffness.preset("coupled"))  # something else first
-    after = solve(model, s22, Stiffness.preset("coupled"))
-    fresh = CoupledSolver(Equilibrium(model)).solve(s22, Stiffness.preset("coupled"))
+    solve(model, Posture.preset("flexion_45"), Stiffness.preset("coupled"), reference=reference)  # something else first
+    after = solve(model, s22, Stiffness.preset("coupled"), reference=reference)
+    fresh = (CoupledSolver if reference else StructuredSolver)(Equilibrium(model)).solve(s22, Stiffness.preset("coupled"))
     np.testing.assert_array_equal(after.x, fresh.x)
     np.testing.assert_array_equal(after.activations, fresh.activations)
 

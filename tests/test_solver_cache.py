@@ -139,7 +139,8 @@ def test_a_damaged_library_is_detected_rebuilt_and_never_used(built, cache, tmp_
     assert rebuilt == [lib] and lib.read_bytes() == good
     args = compiled.random_points(eq.model, 1, seed=3)[0]
     assert np.array_equal(values(again, args), values(f, args))
-    assert sorted(p.suffix for p in copy.iterdir()) == [".recipe", ".so"]  # nothing else left
+    # nothing else of the reference's library left (the fast path's own files start with fast-)
+    assert sorted(p.suffix for p in copy.iterdir() if not p.name.startswith("fast-")) == [".recipe", ".so"]
 
 
 def test_another_version_or_model_does_not_find_the_recipe(built, model, monkeypatch):

@@ -28,9 +28,13 @@ def _executor_options(p):
 
 def _compiled_option(p):
     p.add_argument("--compiled", action="store_true",
-                   help="the coupled-method points evaluate IPOPT's equilibrium Jacobian as compiled C (the same "
-                        "solutions; see `lumbarfdk solve --help`): compiled once per model and formulation family "
-                        "(1-1.5 min with gcc -O1) into the user's cache directory; other methods' points are unchanged")
+                   help="the coupled-method points evaluate their path's derivatives as compiled C (the same "
+                        "solutions; see `lumbarfdk solve --help`): compiled once per model into the user's cache "
+                        "directory; other methods' points are unchanged")
+    p.add_argument("--reference", action="store_true",
+                   help="the coupled-method points (and reproduce's validation section) on the reference path: the "
+                        "flat SX NLP with L-BFGS instead of the fast path's structured kernels and exact Hessian "
+                        "(the same solutions within the solver's tolerance; other point ids)")
 
 
 def _resume_options(p):
@@ -103,7 +107,7 @@ def cmd_run(args):
 
     _check_jobs(args)
     t0 = time.perf_counter()
-    pl = runner.load_plan(args.experiment, compiled=args.compiled)  # every error raised here, before anything is written
+    pl = runner.load_plan(args.experiment, compiled=args.compiled, reference=args.reference)  # every error raised here, before anything is written
     if args.dry_run:
         cases = ", ".join(f"{c} ({i['method']}, {i['posture']}, {i['stiffness']})" for c, i in pl.cases.items())
         print(f"{pl.name}: {len(pl.rows)} table rows, {len(pl.nodes)} unique solves; cases: {cases}")
@@ -137,7 +141,7 @@ def cmd_reproduce(args):
     try:
         res = runner.reproduce(out, experiments=args.experiments, only=only, executor=args.executor, jobs=args.jobs,
                                scheduler=args.scheduler, resume=args.resume, force=args.force,
-                               progress=not args.quiet, compiled=args.compiled)
+                               progress=not args.quiet, compiled=args.compiled, reference=args.reference)
     except KeyboardInterrupt:
         _interrupted(out)
         raise

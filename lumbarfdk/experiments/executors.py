@@ -78,7 +78,7 @@ def init_worker(setups: list[dict] | None = None, ignore_sigint: bool = True, en
             model = load_model(setup["model"])
             from lumbarfdk import fdk
 
-            s = fdk.solver(model, setup["method"], setup.get("compiled", False))
+            s = fdk.solver(model, setup["method"], setup.get("compiled", False), reference=setup.get("reference", False))
             if hasattr(s, "problem"):
                 s.problem().ipopt()  # build the sagittal NLP now, in parallel on every worker
         except Exception:  # noqa: BLE001 -- the point itself will report the problem
@@ -86,10 +86,11 @@ def init_worker(setups: list[dict] | None = None, ignore_sigint: bool = True, en
 
 
 def setups_of(specs) -> list[dict]:
-    """Unique (model, method, compiled) of node specs, for :func:`init_worker`."""
+    """Unique (model, method, compiled, reference) of node specs, for :func:`init_worker`."""
     uniq = {}
     for spec in specs:
-        setup = {"model": spec["model"], "method": spec["method"], "compiled": bool(spec.get("compiled"))}
+        setup = {"model": spec["model"], "method": spec["method"], "compiled": bool(spec.get("compiled")),
+                 "reference": bool(spec.get("reference"))}
         uniq[json.dumps(setup, sort_keys=True)] = setup
     return list(uniq.values())
 
@@ -200,12 +201,14 @@ def run_point(payload) -> dict:
             formulation = Formulation(rule=options.get("rule", "ratio-t"), t12l1=options.get("t12l1", "locked"),
                                       axes=options.get("axes"), fuse=tuple(options.get("fuse", ())))
             compiled = bool(spec.get("compiled"))  # coupled only (lumbarfdk.fdk.compiled)
-            s = fdk.solver(model, method, compiled, stiffness.joints)  # one solver per joint model
+            reference = bool(spec.get("reference"))  # coupled: the reference path instead of the fast one
+            s = fdk.solver(model, method, compiled, stiffness.joints, reference=reference)  # one solver per joint model
             reset_history(s)
             use_warm = warm is not None and method in WARM_START_METHODS
             if use_warm:
                 set_warm_state(s, posture, warm, formulation)
             sol = fdk.solve(model, posture, stiffness, method=method, warm_start=use_warm, compiled=compiled,
+                            reference=reference,
                             **formulation.to_dict())
             d = _jsonable(sol.to_dict())
             solve_s = d.get("solve_time_s")

@@ -51,7 +51,8 @@ class Plan:
     nodes: dict[str, Node] = field(default_factory=dict)
     sweeps: dict = field(default_factory=dict)  # (case, sweep) -> {"parameters": [...], "base": {...}, "units": ...}
     cases: dict = field(default_factory=dict)  # case -> {"method", "stiffness", "posture", "model"}
-    compiled: bool = False  # coupled points evaluate the equilibrium Jacobian as compiled C
+    compiled: bool = False  # coupled points evaluate what their path evaluates as compiled C
+    reference: bool = False  # coupled points on the reference path instead of the fast one (lumbarfdk.fdk.solver)
 
     @property
     def name(self) -> str:
@@ -145,6 +146,7 @@ class _CaseBase:
                 raise ConfigError(f"{pre}level_stiffness: {exc}") from None
         self.warm = exp.warm_start and self.method in WARM_START_METHODS
         self.compiled = plan.compiled and self.method == "coupled"
+        self.reference = plan.reference and self.method == "coupled"
         self.sweeps = case.sweeps if case.sweeps is not None else exp.sweeps
         self.sweeps_field = (pre + "sweeps") if case.sweeps is not None else (
             f"sweeps (case {case.label!r})" if ci is not None else "sweeps")
@@ -193,6 +195,8 @@ class _CaseBase:
         }
         if self.compiled:  # in the spec, so in the point's id
             spec["compiled"] = True
+        if self.reference:  # the fast path (the default) keeps the ids points had before it was the default
+            spec["reference"] = True
         return spec
 
 
@@ -228,12 +232,13 @@ def _input_columns(spec: dict, extra_terms: Iterable[tuple[str, int, int, str]])
 
 
 
-def plan(experiment: Experiment, base_dir: Path | None = None, compiled: bool = False) -> Plan:
+def plan(experiment: Experiment, base_dir: Path | None = None, compiled: bool = False,
+         reference: bool = False) -> Plan:
     """Resolve every case and sweep into rows and nodes; every bad input raises ConfigError here,
     before anything is written. ``compiled``: the ``coupled`` points evaluate the equilibrium
     Jacobian as compiled C (:mod:`lumbarfdk.fdk.compiled`; the same solutions to ~1e-12, other
-    point ids)."""
-    pl = Plan(experiment, base_dir, compiled=bool(compiled))
+    point ids); ``reference``: the ``coupled`` points on the reference path (other point ids)."""
+    pl = Plan(experiment, base_dir, compiled=bool(compiled), reference=bool(reference))
     cases = experiment.cases or [Case(label="base")]
     for ci, case in enumerate(cases):
         cb = _CaseBase(pl, case, ci if experiment.cases else None)
@@ -339,6 +344,6 @@ def _topological(preds: list[int | None]) -> list[int]:
 
 
 
-def load_plan(path: str | Path, compiled: bool = False) -> Plan:
+def load_plan(path: str | Path, compiled: bool = False, reference: bool = False) -> Plan:
     exp, base_dir = load_experiment(path)
-    return plan(exp, base_dir, compiled)
+    return plan(exp, base_dir, compiled, reference)

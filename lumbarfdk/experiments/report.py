@@ -230,7 +230,7 @@ REPRODUCE_VALIDATION_TASKS = ("standing_relaxed", "lumbar_flexion_10", "lumbar_f
                               "lumbar_flexion_36", "standing_bent_forward", "full_flexion")
 
 
-def validation_section(out: Path, tasks=REPRODUCE_VALIDATION_TASKS) -> list[str]:
+def validation_section(out: Path, tasks=REPRODUCE_VALIDATION_TASKS, reference: bool = False) -> list[str]:
     """Run the in vivo validation on ``tasks`` (rule ratio-t, coupled stiffness and method, IAP
     moment model), write it to ``out/validation/`` and return the report section's lines."""
     # Deferred: the validation loads a model and its solvers (casadi, pinocchio); a report
@@ -240,7 +240,7 @@ def validation_section(out: Path, tasks=REPRODUCE_VALIDATION_TASKS) -> list[str]
     vdir = Path(out) / "validation"
     lines = ["## In vivo validation (subset)", ""]
     try:
-        res = run_validation(tasks=list(tasks))
+        res = run_validation(tasks=list(tasks), reference=reference)
         if vdir.exists():
             shutil.rmtree(vdir)
         write_outputs(res, vdir)
@@ -272,7 +272,8 @@ def validation_section(out: Path, tasks=REPRODUCE_VALIDATION_TASKS) -> list[str]
     return lines
 
 
-def write_report(out: Path, finished: list, results: Results, stats: dict, env: dict, executor: dict) -> Path:
+def write_report(out: Path, finished: list, results: Results, stats: dict, env: dict, executor: dict,
+                 reference: bool = False) -> Path:
     """``out/report.md``: every figure, its data files, the paper-versus-ours table, the run."""
     data = load_paper_results()
     lines = ["# lumbarfdk: reproduction of Meng et al. (2015)", "",
@@ -315,7 +316,7 @@ def write_report(out: Path, finished: list, results: Results, stats: dict, env: 
         if failed:
             lines.append("")
     lines += [paper_table_markdown(results, title=True), ""]
-    lines += validation_section(out)
+    lines += validation_section(out, reference=reference)
     lines += ["## Run", "", "| item | value |", "|---|---|"]
     for k, v in stats.items():
         if isinstance(v, dict):

@@ -174,12 +174,13 @@ def finish(pl: Plan, out: Path, store: PointStore, stats: ExecutionStats, execut
 
 def run(config, out, *, executor: str = "process", jobs: int | None = None, scheduler: str | None = None,
         client=None, resume: bool = False, force: bool = False, progress: bool = True,
-        figure: bool = True, store_dir: str | Path | None = None, compiled: bool = False) -> RunResult:
+        figure: bool = True, store_dir: str | Path | None = None, compiled: bool = False,
+        reference: bool = False) -> RunResult:
     """Run one experiment (a path, a dict, an :class:`Experiment` or a :class:`Plan`) into
-    ``out``; ``compiled``: see :func:`plan` (a given Plan keeps its own)."""
+    ``out``; ``compiled``, ``reference``: see :func:`plan` (a given Plan keeps its own)."""
     t0 = time.perf_counter()
     _thread_policy()
-    pl = _as_plan(config, compiled)
+    pl = _as_plan(config, compiled, reference)
     out = Path(out)
     prepare_out(out, resume, force, [pl.name])
     store = PointStore(store_dir or out / POINTS_DIR)
@@ -190,14 +191,14 @@ def run(config, out, *, executor: str = "process", jobs: int | None = None, sche
 
 
 
-def _as_plan(config, compiled: bool = False) -> Plan:
+def _as_plan(config, compiled: bool = False, reference: bool = False) -> Plan:
     if isinstance(config, Plan):
         return config
     if isinstance(config, Experiment):
-        return plan(config, None, compiled)
+        return plan(config, None, compiled, reference)
     if isinstance(config, dict):
-        return plan(validate_experiment(config), None, compiled)
-    return load_plan(config, compiled)
+        return plan(validate_experiment(config), None, compiled, reference)
+    return load_plan(config, compiled, reference)
 
 
 # =========================================================================== reproduce
@@ -221,7 +222,7 @@ def experiments_dir(path: str | Path | None = None) -> Path:
 
 
 def paper_plans(experiments: str | Path | None = None, only: Iterable[str] | None = None,
-                compiled: bool = False) -> list[Plan]:
+                compiled: bool = False, reference: bool = False) -> list[Plan]:
     d = experiments_dir(experiments)
     names = list(only) if only else list(PAPER_EXPERIMENTS)
     unknown = [n for n in names if n not in PAPER_EXPERIMENTS]
@@ -232,7 +233,7 @@ def paper_plans(experiments: str | Path | None = None, only: Iterable[str] | Non
         p = d / f"{n}.yaml"
         if not p.is_file():
             raise ConfigError(f"experiment config {str(p)!r} is missing")
-        plans.append(load_plan(p, compiled))
+        plans.append(load_plan(p, compiled, reference))
     return plans
 
 
@@ -267,11 +268,11 @@ def run_many(plans: list[Plan], out: Path, *, executor="process", jobs=None, sch
 
 
 def reproduce(out, *, experiments=None, only=None, executor="process", jobs=None, scheduler=None, client=None,
-              resume=False, force=False, progress=True, compiled=False) -> dict:
+              resume=False, force=False, progress=True, compiled=False, reference=False) -> dict:
     """Run every paper experiment into ``out``: figures, tables, ``paper_table.md``, ``report.md``.
-    ``compiled``: see :func:`plan`."""
+    ``compiled``, ``reference``: see :func:`plan` (the validation section follows ``reference``)."""
     t0 = time.perf_counter()
-    plans = paper_plans(experiments, only, compiled)  # every config validated before anything is written
+    plans = paper_plans(experiments, only, compiled, reference)  # every config validated before anything is written
     out = Path(out)
     finished, stats, info, store = run_many(plans, out, executor=executor, jobs=jobs, scheduler=scheduler,
                                             client=client, resume=resume, force=force, progress=progress)
@@ -279,7 +280,7 @@ def reproduce(out, *, experiments=None, only=None, executor="process", jobs=None
     table = atomic_write(out / "paper_table.md", report.paper_table_markdown(results))
     env = environment()
     st = {**stats.to_dict(), "total_s": time.perf_counter() - t0}
-    rep = report.write_report(out, finished, results, st, env, info)
+    rep = report.write_report(out, finished, results, st, env, info, reference=reference)
     record = {"experiments": [r.plan.name for r in finished], "timings": st, "executor": info, "environment": env,
               "outputs": {"report": rep.name, "paper_table": table.name,
                           "figures": [str(f.relative_to(out)) for r in finished for f in r.figures]}}

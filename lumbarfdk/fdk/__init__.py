@@ -25,14 +25,31 @@ def get_equilibrium(model, joints=None):
     return _SOLVERS[key][1]
 
 
-def solver(model, method: str, compiled: bool = False, joints=None, structured: bool = False):
+def fast_path(method: str, structured: bool | None = None, reference: bool = False) -> bool:
+    """Whether a solve of ``method`` runs on the fast path: ``coupled`` does unless
+    ``reference=True`` or ``structured=False``; the other methods have only their own path."""
+    if structured and reference:
+        raise ValueError("structured=True and reference=True: choose one path")
+    if structured and method != "coupled":
+        raise ValueError(f"structured=True: only method 'coupled' has it, not {method!r}")
+    if structured is None:
+        structured = not reference
+    return bool(structured) and method == "coupled"
+
+
+def solver(model, method: str, compiled: bool = False, joints=None, structured: bool | None = None,
+           reference: bool = False):
     """The solver of a method for a model (one per process; ``compiled=True``: the ``coupled``
     solver whose IPOPT Jacobian runs as compiled C, :mod:`lumbarfdk.fdk.compiled`). ``joints``:
     the nonlinear joints of the stiffness it will solve with (None: linear bushings); only the
-    ``coupled`` solver handles them (the paper's loop is written for ``-K x``). ``structured=True``
-    (``coupled`` only): the same NLP on the structured muscle terms with IPOPT's exact Hessian
-    (:mod:`lumbarfdk.fdk.fast_solver`; opt-in); with ``compiled=True`` its length derivatives
-    run as compiled C (compiled once per model and installed version, then cached)."""
+    ``coupled`` solver handles them (the paper's loop is written for ``-K x``).
+
+    The ``coupled`` method runs on the **fast path** by default: the same NLP on the structured
+    muscle terms with IPOPT's exact Hessian (:mod:`lumbarfdk.fdk.fast_solver`); with
+    ``compiled=True`` its length derivatives run as compiled C (compiled once per model and
+    installed version, then cached). ``reference=True`` (or ``structured=False``) gives the
+    reference path instead: the flat SX NLP with L-BFGS (the one export and sensitivities use);
+    with ``compiled=True`` its equilibrium Jacobian runs as compiled C."""
     if method not in METHODS:
         raise ValueError(f"method = {method!r}: allowed values are {list(METHODS)}")
     if compiled and method != "coupled":
@@ -40,8 +57,7 @@ def solver(model, method: str, compiled: bool = False, joints=None, structured: 
     if joints is not None and method != "coupled":
         raise ValueError(f"method = {method!r}: nonlinear joints (stiffness 'nonlinear') are solved by method "
                          f"'coupled' only; the paper's loop assumes linear bushings (-K x)")
-    if structured and method != "coupled":
-        raise ValueError(f"structured=True: only method 'coupled' has it, not {method!r}")
+    structured = fast_path(method, structured, reference)
     key = (method, id(model)) + (("compiled",) if compiled else ()) + ((joints.fingerprint,) if joints is not None else ()) \
         + (("structured",) if structured else ())
     if key not in _SOLVERS and structured:
@@ -60,7 +76,8 @@ def solver(model, method: str, compiled: bool = False, joints=None, structured: 
 
 
 def solve(model, posture, stiffness, method: str = "coupled", warm_start: bool = False, rule: str = "ratio-t",
-          t12l1: str = "locked", axes=None, compiled: bool = False, fuse=(), structured: bool = False):
+          t12l1: str = "locked", axes=None, compiled: bool = False, fuse=(), structured: bool | None = None,
+          reference: bool = False):
     """Solve one static posture; returns a :class:`lumbarfdk.fdk.solution.Solution`.
 
     ``rule``: ``ratio-t`` (the paper) or ``min-effort``; ``t12l1``: ``locked`` (the paper) or
@@ -73,8 +90,10 @@ def solve(model, posture, stiffness, method: str = "coupled", warm_start: bool =
     ``fuse`` (``coupled`` only): levels held by an instrumented fusion, e.g. ``("L4-L5",)``: their
     six coordinates are held at zero (the model's neutral pose), the posture's totals are shared
     among the other levels, and the load through each fused level is ``Solution.fusion_load``.
-    ``structured=True`` (``coupled`` only): the structured NLP with the exact Hessian
-    (:mod:`lumbarfdk.fdk.fast_solver`), the same solution."""
+    ``coupled`` runs on the fast path (the structured NLP with the exact Hessian,
+    :mod:`lumbarfdk.fdk.fast_solver`) unless ``reference=True``: the same solution within the
+    solver's tolerance (``tests/test_fast_path.py``). ``compiled`` compiles what the path
+    evaluates: the fast path's length derivatives, or the reference's equilibrium Jacobian."""
     from lumbarfdk.fdk.formulation import Formulation
 
     from lumbarfdk.model.iap import resolve
@@ -84,4 +103,4 @@ def solve(model, posture, stiffness, method: str = "coupled", warm_start: bool =
         raise ValueError(f"fuse = {list(formulation.fuse)}: a fusion is solved by method 'coupled' only, not {method!r}")
     posture = resolve(model, posture)  # iap_model "moment": the IAP force from the posture and loads
     joints = getattr(stiffness, "joints", None)
-    return solver(model, method, compiled, joints, structured).solve(posture, stiffness, warm_start=warm_start, formulation=formulation)
+    return solver(model, method, compiled, joints, structured, reference).solve(posture, stiffness, warm_start=warm_start, formulation=formulation)

@@ -1,8 +1,10 @@
-"""Compiled libraries of the fast path, built once and kept in the user's cache directory.
+"""The fast path's functions, built once and kept in the user's cache directory.
 
 :func:`cached_library` turns a list of CasADi functions into a shared library named by a
 *recipe* (the sha256 of everything the functions are generated from, computed without
-generating them), and returns the loaded ``casadi.external`` functions:
+generating them), and returns the loaded ``casadi.external`` functions;
+:func:`cached_functions` keeps the same functions serialized for CasADi's virtual machine
+(``casadi.FileSerializer``: loading them takes a tenth of building them). Both:
 
 * a library is written to a temporary file next to its final name and renamed (atomic: an
   interrupted compile leaves nothing);
@@ -70,27 +72,63 @@ def _valid(lib: Path, record: Path) -> bool:
         return False
 
 
+def _cached_file(root: Path, stem: str, suffix: str, recipe: str, names: list[str], make: Callable[[Path], dict]) -> Path:
+    """The file ``root/stem.suffix``, made by ``make(path)`` (which writes it atomically and
+    returns what the record adds) when it is missing or does not match its sha256 record."""
+    root.mkdir(parents=True, exist_ok=True)
+    path, record = root / f"{stem}{suffix}", root / f"{stem}.json"
+    if not _valid(path, record):
+        with open(root / f"{stem}.lock", "w") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)  # one build per recipe; the others wait for it
+            try:
+                if not _valid(path, record):  # still missing, stale record or corrupt: rebuild
+                    path.unlink(missing_ok=True)
+                    record.unlink(missing_ok=True)
+                    extra = make(path)
+                    _write_atomic(record, json.dumps({"sha256": sha256_file(path), "recipe": recipe, "names": names,
+                                                      "casadi": ca.__version__, **extra}))
+            finally:
+                fcntl.flock(lock, fcntl.LOCK_UN)
+    return path
+
+
 def cached_library(recipe: str, build: Callable[[], list], names: list[str], check: Callable[[dict], None] | None = None,
                    what: str = "the fast path's kernels", directory: Path | None = None) -> dict:
     """``{name: casadi.external}`` of the library of ``recipe``, compiled from ``build()`` (the
     CasADi functions, called only when the library must be made) on first use."""
     root = Path(directory) if directory is not None else cache_dir()
-    root.mkdir(parents=True, exist_ok=True)
-    stem = f"fast-{recipe[:32]}"
-    lib, record = root / f"{stem}.so", root / f"{stem}.json"
-    if not _valid(lib, record):
-        with open(root / f"{stem}.lock", "w") as lock:
-            fcntl.flock(lock, fcntl.LOCK_EX)  # one compile per recipe; the others wait for it
-            try:
-                if not _valid(lib, record):  # still missing, stale record or corrupt: rebuild
-                    lib.unlink(missing_ok=True)
-                    record.unlink(missing_ok=True)
-                    seconds = _compile(build(), lib, what)
-                    _write_atomic(record, json.dumps({"sha256": sha256_file(lib), "recipe": recipe, "names": names,
-                                                      "casadi": ca.__version__, "compile_s": round(seconds, 1)}))
-            finally:
-                fcntl.flock(lock, fcntl.LOCK_UN)
+    lib = _cached_file(root, f"fast-{recipe[:32]}", ".so", recipe, names,
+                       lambda path: {"compile_s": round(_compile(build(), path, what), 1)})
     loaded = {n: ca.external(n, str(lib)) for n in names}
+    if check is not None:
+        check(loaded)
+    return loaded
+
+
+def cached_functions(recipe: str, build: Callable[[], list], names: list[str], check: Callable[[dict], None] | None = None,
+                     directory: Path | None = None) -> dict:
+    """``{name: casadi.Function}`` of ``build()`` (called only when the cache has no valid copy),
+    serialized once per recipe and loaded from the cache afterwards, for the virtual machine."""
+    root = Path(directory) if directory is not None else cache_dir()
+
+    def make(path: Path) -> dict:
+        t0 = time.perf_counter()
+        functions = build()
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}-", suffix=".tmp", dir=path.parent)
+        os.close(fd)
+        try:
+            serializer = ca.FileSerializer(tmp)
+            serializer.pack(functions)
+            del serializer  # closes the file
+            os.replace(tmp, path)
+        finally:
+            Path(tmp).unlink(missing_ok=True)
+        return {"build_s": round(time.perf_counter() - t0, 2)}
+
+    path = _cached_file(root, f"fast-vm-{recipe[:32]}", ".casadi", recipe, names, make)
+    loaded = {f.name(): f for f in ca.FileDeserializer(str(path)).unpack()}
+    if sorted(loaded) != sorted(names):
+        raise RuntimeError(f"the cached functions {path} hold {sorted(loaded)}, not {sorted(names)}")
     if check is not None:
         check(loaded)
     return loaded

@@ -84,9 +84,11 @@ class FastNLP:
             raise RuntimeError("fast path: the constraints must be affine in the muscle term")
         dg_dm = ca.DM(ca.evalf(dg_dm))
         lam = ca.SX.sym("lam_g", ng)
-        rest = ca.Function("fdk_rest", [w, p, muscle], [g, ca.jacobian(g, w)], {"cse": True})
-        rest_hess = ca.Function("fdk_rest_hessian", [w, p, lam], [ca.hessian(ca.dot(lam, ca.substitute(g, muscle, ca.DM.zeros(nq + 6))), w)[0]],
-                                {"cse": True})
+        # No common-subexpression elimination here: it costs ~1.1 s per formulation and gains nothing
+        # measurable per call (the Lagrangian Hessian: 10.4 ms with it, 10.6 ms without).
+        rest = ca.Function("fdk_rest", [w, p, muscle], [g, ca.jacobian(g, w)])
+        rest_hess = ca.Function("fdk_rest_hessian", [w, p, lam],
+                                [ca.hessian(ca.dot(lam, ca.substitute(g, muscle, ca.DM.zeros(nq + 6))), w)[0]])
         Tx = ca.DM(ref.T)  # x = Tx w
         Ea = ca.DM(ca.sparsify(ca.DM(np.eye(nw)[nf: nf + nm, :])))  # a = Ea w
         Z = ca.DM(coupling_matrix(eq.model))

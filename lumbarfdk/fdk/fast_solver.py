@@ -36,7 +36,7 @@ def structured_terms(model, compiled: bool = False) -> tuple:
     entry = _STRUCTURED.get(key)
     if entry is None or entry[0] is not model:
         sm = StructuredMuscles(model)
-        d = compiled_lengths(model, sm) if compiled else LiftedLengths(sm)
+        d = compiled_lengths(model, sm) if compiled else serialized_lengths(model, sm)
         entry = _STRUCTURED[key] = (model, sm, d)
     return entry[1], entry[2]
 
@@ -60,18 +60,14 @@ def library_recipe(model) -> str:
                      model.passive, pinocchio.__version__, *[(root / s).read_bytes() for s in SOURCES])
 
 
-def compiled_lengths(model, sm=None):
-    """The three functions of :class:`LiftedLengths` as compiled C (compiled on first use per
-    model and installed version, then loaded from the cache), checked against the SX
-    reference's lengths and moment arms at a random pose when loaded."""
-    from types import SimpleNamespace
+def _build_lengths(model, sm=None) -> list:
+    d = LiftedLengths(sm or StructuredMuscles(model))
+    return [d.first, d.weighted, d.lagrangian]
 
-    from lumbarfdk.fdk.fast_cache import cached_library
 
-    def build():
-        d = LiftedLengths(sm or StructuredMuscles(model))
-        return [d.first, d.weighted, d.lagrangian]
-
+def _check_lengths(model, what: str):
+    """A check of loaded length functions against the SX reference's lengths and moment arms at
+    a random pose (milliseconds)."""
     def check(f):
         rng = np.random.default_rng(7)
         lo, hi = model.coordinate_limits()
@@ -82,13 +78,39 @@ def compiled_lengths(model, sm=None):
         arms = np.hstack([model.moment_arms(x, t12l1, hip), np.asarray(arms12)])
         if not (np.max(np.abs(l.ravel() - model.muscle_lengths(x, t12l1, hip))) < 1e-10
                 and np.max(np.abs(-J[:, :36] - arms)) < 1e-9):
-            raise RuntimeError("the compiled fast-path library differs from the SX reference; delete the cache "
+            raise RuntimeError(f"{what} differs from the SX reference; delete the cache "
                                "directory (lumbarfdk.fdk.compiled.cache_dir())")
+    return check
 
-    f = cached_library(library_recipe(model), build, list(LIBRARY_FUNCTIONS), check,
-                       what="the fast path's path kernels and chain rule")
+
+def _as_lengths(f: dict):
+    from types import SimpleNamespace
+
     return SimpleNamespace(first=f["lengths_first"], weighted=f["lengths_weighted_hessian"],
                            lagrangian=f["lengths_lagrangian"])
+
+
+def compiled_lengths(model, sm=None):
+    """The three functions of :class:`LiftedLengths` as compiled C (compiled on first use per
+    model and installed version, then loaded from the cache), checked against the SX
+    reference's lengths and moment arms at a random pose when loaded."""
+    from lumbarfdk.fdk.fast_cache import cached_library
+
+    f = cached_library(library_recipe(model), lambda: _build_lengths(model, sm), list(LIBRARY_FUNCTIONS),
+                       _check_lengths(model, "the compiled fast-path library"),
+                       what="the fast path's path kernels and chain rule")
+    return _as_lengths(f)
+
+
+def serialized_lengths(model, sm=None):
+    """The three functions of :class:`LiftedLengths` for CasADi's virtual machine, built once per
+    model and installed version and then loaded from the cache (0.3 s against 1.9 s to build
+    them), checked against the SX reference like the compiled library."""
+    from lumbarfdk.fdk.fast_cache import cached_functions
+
+    f = cached_functions(library_recipe(model), lambda: _build_lengths(model, sm), list(LIBRARY_FUNCTIONS),
+                         _check_lengths(model, "the cached fast-path functions"))
+    return _as_lengths(f)
 
 
 class StructuredSolver(CoupledSolver):

@@ -34,27 +34,33 @@ FAIL_FAST_BY_RULE = {"load-driven": {"ipopt.max_iter": 400}}
 _TASK_SOLVERS: dict = {}
 
 
-def task_solver(model, method: str, ipopt_options: dict | None = FAIL_FAST_IPOPT, compiled: bool = False):
+def task_solver(model, method: str, ipopt_options: dict | None = FAIL_FAST_IPOPT, compiled: bool = False,
+                reference: bool = False):
     """A solve function ``f(posture, stiffness, rule) -> Solution`` for the validation tasks.
 
-    ``coupled``: its own :class:`~lumbarfdk.fdk.coupled.CoupledSolver` with ``ipopt_options``
-    and ``compiled`` (the public constructor options; the shared solver of ``lumbarfdk.fdk.solve``
-    is untouched); other methods: ``lumbarfdk.fdk.solve`` as it is."""
+    ``coupled``: its own solver with ``ipopt_options`` and ``compiled`` (the public constructor
+    options; the shared solver of ``lumbarfdk.fdk.solve`` is untouched): the fast path's
+    :class:`~lumbarfdk.fdk.fast_solver.StructuredSolver`, or with ``reference=True`` the
+    reference :class:`~lumbarfdk.fdk.coupled.CoupledSolver`; other methods:
+    ``lumbarfdk.fdk.solve`` as it is."""
     from lumbarfdk.fdk import get_equilibrium, solve
     from lumbarfdk.model.iap import resolve
 
     if method != "coupled" or not ipopt_options:
         return lambda posture, stiffness, rule: solve(model, posture, stiffness, method=method, rule=rule,
-                                                      compiled=compiled)
+                                                      compiled=compiled, reference=reference)
     from lumbarfdk.fdk.coupled import CoupledSolver
+    from lumbarfdk.fdk.fast_solver import StructuredSolver
     from lumbarfdk.fdk.formulation import Formulation
 
     def coupled_solver(joints):  # one per joint model (linear bushings, or a set of nonlinear joints)
-        key = (id(model), tuple(sorted(ipopt_options.items())), bool(compiled),
+        key = (id(model), tuple(sorted(ipopt_options.items())), bool(compiled), bool(reference),
                None if joints is None else joints.fingerprint)
         if key not in _TASK_SOLVERS:  # built NLPs are reused by later validations in this process
-            _TASK_SOLVERS[key] = (model, CoupledSolver(get_equilibrium(model, joints), ipopt_options=dict(ipopt_options),
-                                                       compiled=compiled))
+            eq = get_equilibrium(model, joints)
+            _TASK_SOLVERS[key] = (model, CoupledSolver(eq, ipopt_options=dict(ipopt_options), compiled=compiled)
+                                  if reference else
+                                  StructuredSolver(eq, ipopt_options=dict(ipopt_options), compiled_kernels=compiled))
         return _TASK_SOLVERS[key][1]
 
     coupled_solver(None)  # the linear bushings' solver now; one per nonlinear joint model on first use
@@ -86,12 +92,13 @@ def statistics(measured, predicted) -> dict:
 def run_validation(stiffness_name="coupled", method="coupled", rule="ratio-t", tasks=None, catalogue=CATALOGUE,
                    iap_model="moment", passive="none", kinematics_check=True, model=None,
                    ipopt_options: dict | None = FAIL_FAST_IPOPT, compiled: bool = False,
-                   muscle_strength: str = "source") -> dict:
+                   muscle_strength: str = "source", reference: bool = False) -> dict:
     """Solve the catalogue's tasks (all, or the names in ``tasks``) and the kinematics posture
     (unless ``kinematics_check=False``). ``model``: a ready model of the catalogue's subject
     (default: loaded here, with ``muscle_strength``, :mod:`lumbarfdk.model.muscle_strength`).
     ``ipopt_options``: passed to the coupled solver (fail fast);
-    ``compiled``: its equilibrium Jacobian as compiled C (:mod:`lumbarfdk.fdk.compiled`)."""
+    ``compiled``: what the coupled path evaluates as compiled C; ``reference``: the reference
+    path instead of the fast one (:func:`lumbarfdk.fdk.solver`)."""
     import lumbarfdk
     from lumbarfdk.joints import Stiffness
     from lumbarfdk.model.anthropometry import Subject
@@ -112,7 +119,7 @@ def run_validation(stiffness_name="coupled", method="coupled", rule="ratio-t", t
                                      passive=passive, muscle_strength=muscle_strength)
     if ipopt_options is FAIL_FAST_IPOPT:  # the default: the rule's own fail-fast limit
         ipopt_options = FAIL_FAST_BY_RULE.get(rule, FAIL_FAST_IPOPT)
-    solve_task = task_solver(model, method, ipopt_options, compiled)
+    solve_task = task_solver(model, method, ipopt_options, compiled, reference)
     stiffness = Stiffness.preset(stiffness_name)
     area, rel = float(sub["disc_area_mm2"]), float(cat["relative_tolerance"])
     rows = []

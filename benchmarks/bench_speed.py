@@ -3,9 +3,6 @@
 Prints, measured in this run on this machine, one row per aim of the issue, each as
 reference / fast and their ratio (the two are run alternately, in the same conditions):
 
-* warm ``coupled`` solve over an 8-point flexion sweep (L1-S1 flexion 14 -> 16 deg in 0.25 deg
-  steps, each point warm-started from the previous one): median / max of the whole ``solve``
-  call, and IPOPT's iterations per point (same process);
 * ``lumbarfdk solve --json`` in a new process, the cache warm (median of ``--repeats``);
 * the one-time build of the fast path's cached functions (a new process, an empty cache
   directory); with ``--compile`` also the one-time compile of its C library (minutes);
@@ -13,6 +10,9 @@ reference / fast and their ratio (the two are run alternately, in the same condi
 * ``lumbarfdk validate`` over the whole catalogue, ``--mechanics paper`` and ``validated``;
 * ``lumbarfdk solve --batch`` of 100 postures (25 flexions 2-50 deg x 4 hand loads 0-10 kg
   per hand) in one process;
+* warm ``coupled`` solve over an 8-point flexion sweep (L1-S1 flexion 14 -> 16 deg in 0.25 deg
+  steps, each point warm-started from the previous one): median / max of the whole ``solve``
+  call, and IPOPT's iterations per point (in this process, after the new-process rows);
 * the test suite is not timed here (``./test.sh`` prints its own time; the README gives the
   fresh-clone figure of ``.ci/run``).
 
@@ -110,15 +110,10 @@ def main():
                                                             "library (minutes, into a temporary cache)")
     args = ap.parse_args()
     print(f"{'':<44s} {'reference':>12s} {'fast':>12s} {'ref/fast':>8s}   {'aim':<18s}")
+    # Every new-process row runs before this process solves anything: a process that has solved
+    # keeps BLAS threads spinning for a while, which slowed the children 1.5-2x when it ran first.
 
-    # 1. warm solves (this process; the reference's sweep first, then the fast path's)
-    (rt, rit, rc), (ft, fit, fc) = warm_sweep(True), warm_sweep(False)
-    row("warm coupled solve, 8-point sweep, median", statistics.median(rt), statistics.median(ft), AIMS["warm"], "ms",
-        f"IPOPT iterations per point {int(np.median(rit))} / {int(np.median(fit))}")
-    row("warm coupled solve, 8-point sweep, max", max(rt), max(ft), "", "ms",
-        f"L4-L5 compression, largest difference {np.max(np.abs(rc - fc)):.1e} N")
-
-    # 2. a new process, cache warm (a first run of each fills the cache)
+    # 1. a new process, cache warm (a first run of each fills the cache)
     with tempfile.TemporaryDirectory() as tmp:
         def solve_process(reference):
             return lumbarfdk_cli("solve", "--json", *(["--reference"] if reference else []))
@@ -127,7 +122,7 @@ def main():
         row("`lumbarfdk solve` in a new process, cache warm", statistics.median(ref), statistics.median(fast),
             AIMS["process"], extra=f"median of {args.repeats}")
 
-        # 3. one-time builds into an empty cache
+        # 2. one-time builds into an empty cache
         env = {**os.environ, "LUMBARFDK_CACHE_DIR": str(Path(tmp) / "cache")}
         out = subprocess.run([sys.executable, "-c", BUILD.format(call="serialized_lengths")], capture_output=True,
                              text=True, env=env, check=True).stdout
@@ -139,7 +134,7 @@ def main():
             print(f"{'one-time compile of the fast-path C library':<44s} {'-':>12s} {float(out.split()[-1]):10.1f} s "
                   f"{'':8s}   {AIMS['build']:<18s} (--compiled only)")
 
-        # 4. reproduce, serial
+        # 3. reproduce, serial
         if not args.skip_reproduce:
             def reproduce(reference):
                 out_dir = tempfile.mkdtemp(dir=tmp)
@@ -148,7 +143,7 @@ def main():
             ref, fast = paired(reproduce, 1)
             row("`lumbarfdk reproduce`, serial", ref[0], fast[0], AIMS["reproduce"])
 
-        # 5. validate, whole catalogue
+        # 4. validate, whole catalogue
         for mechanics in ("paper", "validated"):
             def validate(reference):
                 out_dir = Path(tempfile.mkdtemp(dir=tmp)) / "v"
@@ -157,13 +152,20 @@ def main():
             ref, fast = paired(validate, 1)
             row(f"`lumbarfdk validate --mechanics {mechanics}`", ref[0], fast[0], AIMS["validate"])
 
-        # 6. solve --batch of 100 postures
+        # 5. solve --batch of 100 postures
         csv = batch_file(Path(tmp))
 
         def batch(reference):
             return lumbarfdk_cli("solve", "--batch", str(csv), "--json", *(["--reference"] if reference else []))
         ref, fast = paired(batch, 1)
         row("`lumbarfdk solve --batch` of 100 postures", ref[0], fast[0], AIMS["batch"], extra="one process each")
+
+    # 6. warm solves (this process; the reference's sweep first, then the fast path's)
+    (rt, rit, rc), (ft, fit, fc) = warm_sweep(True), warm_sweep(False)
+    row("warm coupled solve, 8-point sweep, median", statistics.median(rt), statistics.median(ft), AIMS["warm"], "ms",
+        f"IPOPT iterations per point {int(np.median(rit))} / {int(np.median(fit))}")
+    row("warm coupled solve, 8-point sweep, max", max(rt), max(ft), "", "ms",
+        f"L4-L5 compression, largest difference {np.max(np.abs(rc - fc)):.1e} N")
     print("test suite: not timed here (./test.sh prints its time; README: the fresh-clone figure of .ci/run)")
 
 

@@ -1,5 +1,6 @@
-"""The ``coupled`` solver on the structured muscle terms, with IPOPT's exact Hessian (opt-in:
-``solver(model, "coupled", structured=True)``, ``solve(..., structured=True)``).
+"""The ``coupled`` solver on the structured muscle terms, with IPOPT's exact Hessian: the fast
+path, the default of ``solver(model, "coupled")`` and ``solve(...)`` (``reference=True`` gives
+:class:`~lumbarfdk.fdk.coupled.CoupledSolver`, the reference path).
 
 The same NLP, bounds, starts, warm starts and reported loads as
 :class:`lumbarfdk.fdk.coupled.CoupledSolver` (it is one, with another IPOPT instance): the
@@ -7,11 +8,11 @@ constraint function, its Jacobian and the Lagrangian Hessian come from
 :class:`lumbarfdk.fdk.fast_problem.FastNLP` (path kernels mapped over the segments), so IPOPT
 takes Newton steps instead of L-BFGS ones.
 
-Status (measured side by side, ``benchmarks/bench_fast_path.py``, docs/performance.md): it
-gives the same solutions as the reference (``tests/test_fast_path.py``), in 2 instead of 5 IPOPT
-iterations per warm point. Each exact Hessian costs about as much as a reference iteration,
-though. The warm sweep's median is 130-175 ms against 217 ms on a quiet machine, far from the
-issue's 20 ms, and the one-time compile takes minutes. So this solver is opt-in, not the default.
+Measured side by side (``benchmarks/bench_speed.py``, docs/performance.md): the same solutions
+as the reference (``tests/test_fast_path.py``) in 2 instead of 5 IPOPT iterations per warm
+point; a warm sweep's median 43 ms against 78 ms, a new ``solve`` process 2.6 s against 5.9 s.
+The length functions are built once per model and installed version and loaded from the cache
+(:func:`serialized_lengths`), or compiled with ``compiled=True`` (:func:`compiled_lengths`).
 """
 
 from __future__ import annotations

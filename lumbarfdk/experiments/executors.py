@@ -79,8 +79,8 @@ def init_worker(setups: list[dict] | None = None, ignore_sigint: bool = True, en
             from lumbarfdk import fdk
 
             s = fdk.solver(model, setup["method"], setup.get("compiled", False), reference=setup.get("reference", False))
-            if hasattr(s, "problem"):
-                s.problem().ipopt()  # build the sagittal NLP now, in parallel on every worker
+            if hasattr(s, "prepare"):
+                s.prepare()  # build the sagittal NLP of the solver's own path now, in parallel on every worker
         except Exception:  # noqa: BLE001 -- the point itself will report the problem
             pass
 

@@ -159,6 +159,13 @@ class CoupledSolver:
 
     formulation_text = "monolithic NLP (IPOPT)"
 
+    def prepare(self, prob: FDKProblem | None = None) -> None:
+        """Build the IPOPT instances of a formulation now (default: the sagittal one), as a
+        solve would on first use: a process pool calls it on every worker before the points."""
+        prob = prob if prob is not None else self.problem()
+        for warm in (False, True):
+            self._nlpsol(prob, warm_start=warm)
+
     def _nlpsol(self, prob: FDKProblem, warm_start: bool) -> ca.Function:
         """The IPOPT instance that solves ``prob`` (the structured solver of
         :mod:`lumbarfdk.fdk.fast_solver` gives its own)."""

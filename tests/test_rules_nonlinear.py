@@ -228,20 +228,21 @@ def test_load_driven_flexes_caudally_at_45_deg_and_solves_extension(model):
     assert max(sol.flexion_deg.values()) < 0.5 and sol.checks["equilibrium_max_N_or_Nm"] < 1e-2
 
 
-def test_validated_converges_on_the_tasks_ratio_t_cannot():
-    """``--mechanics validated`` (nonlinear-uncoupled, load-driven, IAP moment) on Wilke's subject:
-    standing extension, the lateral bend and a twist converge (the paper's rule fails all three:
-    infeasible or at its iteration limit, docs/validation.md section 5), extension within
-    max(SD, 26 %) of Wilke's 0.60 MPa. The whole catalogue (12 of 14; the other two beyond the
-    muscles' extension strength) is measured by ``lumbarfdk validate --mechanics validated``."""
+def test_validated_converges_on_every_wilke_task():
+    """``--mechanics validated`` (nonlinear-uncoupled, load-driven, IAP moment, pcsa-90 strength)
+    on Wilke's subject converges on all 14 modelled tasks of the catalogue (issue 17's "every
+    Wilke task converged under validated"), among them the loaded upright tasks, extension, the
+    bend and both twists, where the paper's rule fails (infeasible or at its iteration limit,
+    docs/validation.md section 5); extension is within max(SD, 26 %) of Wilke's 0.60 MPa."""
     from lumbarfdk.mechanics import MECHANICS
-    from lumbarfdk.validation.run import run_validation
+    from lumbarfdk.validation.run import load_catalogue, run_validation
 
     v = MECHANICS["validated"]
     res = run_validation(stiffness_name=v["stiffness"], rule=v["rule"], iap_model=v["iap_model"],
-                         tasks=["lumbar_extension_19", "lateral_bend_peak", "axial_twist_right_17"],
-                         kinematics_check=False)
-    rows = {r["task"]: r for r in res["tasks"]}
+                         muscle_strength=v["muscle_strength"], kinematics_check=False)
+    rows = {r["task"]: r for r in res["tasks"] if r["modelled"]}
+    modelled = [t.name for t in load_catalogue()["tasks"] if getattr(t, "modelled", True)]
+    assert sorted(rows) == sorted(modelled) and len(rows) == 14
     for name, r in rows.items():
         assert r["converged"], (name, r["message"])
     assert rows["lumbar_extension_19"]["ghezelbash_within"], rows["lumbar_extension_19"]["ghezelbash_MPa"]

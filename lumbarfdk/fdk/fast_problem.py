@@ -70,7 +70,7 @@ class FastNLP:
         self.reference = ref = reference
         eq = ref.equilibrium
         nq, nm, nf = eq.model.n_q, ref.n_muscles, ref.n_free
-        d = derivatives  # first, weighted, lagrangian: lumbarfdk.fdk.lifted.LiftedLengths or its compiled C
+        d = derivatives  # first, segments, weighted, lagrangian: lumbarfdk.fdk.lifted.LiftedLengths or its compiled C
         muscle = ca.SX.sym("tau_muscle", nq + 6)
         e = fdk_equations(eq, ref.key, ref.preload_blocks, muscle=muscle, muscle_rows=structured.acting_rows())
         if e["rows"] != ref.rows:
@@ -99,15 +99,22 @@ class FastNLP:
         posture = P[eq.k.numel(): eq.k.numel() + eq.p.numel()]
         t12l1, hip = posture[0], posture[1]
         z = ca.mtimes(Z, x)
-        l, J = d.first(z, t12l1, hip)
-        phi, pi, dphi, dpi, d2phi, d2pi = tension_derivatives(structured)(l)
-        F, dF, d2F = a * phi + pi, a * dphi + dpi, a * d2phi + d2pi
-        Jq = J[:, : nq + 6]
-        tau = -ca.mtimes(Jq.T, F)
-        g_val, j_rest = rest(W, P, tau)
+        tension = tension_derivatives(structured)
+
+        def muscle_terms(l, J):
+            phi, pi, dphi, dpi, d2phi, d2pi = tension(l)
+            F, dF, d2F = a * phi + pi, a * dphi + dpi, a * d2phi + d2pi
+            Jq = J[:, : nq + 6]
+            g_val, j_rest = rest(W, P, -ca.mtimes(Jq.T, F))
+            return g_val, j_rest, phi, dphi, F, dF, d2F, Jq
+
+        g_val = muscle_terms(*d.first(z, t12l1, hip))[0]  # g needs the lengths and moment arms alone
         self.g = ca.Function("fdk_fast_g", [W, P], [g_val], ["x", "p"], ["g"])
 
-        H_F = d.weighted(z, t12l1, hip, F)
+        # jac_g and hess_lag: the segment kernels once per call, their values passed on
+        l, J, *kernels = d.segments(z, t12l1, hip)
+        g_val, j_rest, phi, dphi, F, dF, d2F, Jq = muscle_terms(l, J)
+        H_F = d.weighted(z, t12l1, hip, *kernels, F)
         dtau_dx = -ca.mtimes(H_F[: nq + 6, :] + ca.mtimes(Jq.T, dF * J), Z)
         dtau_da = -Jq.T * ca.repmat(phi.T, nq + 6, 1)
         dtau_dw = ca.mtimes(dtau_dx, Tx) + ca.mtimes(dtau_da, Ea)
@@ -117,7 +124,7 @@ class FastNLP:
         mu = ca.mtimes(dg_dm.T, lam_g)
         u = ca.vertcat(mu, 0)
         D = ca.mtimes(J, u)
-        G, H = d.lagrangian(z, t12l1, hip, u, F, dF * D)
+        G, H = d.lagrangian(z, t12l1, hip, *kernels, u, F, dF * D)
         inner = H + ca.mtimes(G.T, dF * J) + ca.mtimes(J.T, dF * G) + ca.mtimes(J.T, (d2F * D) * J)
         h_xx = -ca.mtimes([Z.T, inner, Z])
         h_xa = -ca.mtimes(Z.T, G.T * ca.repmat(phi.T, G.shape[1], 1) + J.T * ca.repmat((dphi * D).T, J.shape[1], 1))

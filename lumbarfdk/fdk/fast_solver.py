@@ -42,7 +42,7 @@ def structured_terms(model, compiled: bool = False) -> tuple:
     return entry[1], entry[2]
 
 
-LIBRARY_FUNCTIONS = ("lengths_first", "lengths_weighted_hessian", "lengths_lagrangian")
+LIBRARY_FUNCTIONS = ("lengths_first", "lengths_segments", "lengths_weighted_hessian", "lengths_lagrangian")
 # The code the library is generated from: any change makes a new recipe (a new library).
 SOURCES = ("fdk/kernels.py", "fdk/structured.py", "fdk/lifted.py", "model/muscle_paths.py", "model/muscle_curves.py",
            "model/muscles.py", "model/lumbar_model.py", "symbolic_dynamics.py")
@@ -63,7 +63,7 @@ def library_recipe(model) -> str:
 
 def _build_lengths(model, sm=None) -> list:
     d = LiftedLengths(sm or StructuredMuscles(model))
-    return [d.first, d.weighted, d.lagrangian]
+    return [d.first, d.segments, d.weighted, d.lagrangian]
 
 
 def _check_lengths(model, what: str):
@@ -87,12 +87,12 @@ def _check_lengths(model, what: str):
 def _as_lengths(f: dict):
     from types import SimpleNamespace
 
-    return SimpleNamespace(first=f["lengths_first"], weighted=f["lengths_weighted_hessian"],
-                           lagrangian=f["lengths_lagrangian"])
+    return SimpleNamespace(first=f["lengths_first"], segments=f["lengths_segments"],
+                           weighted=f["lengths_weighted_hessian"], lagrangian=f["lengths_lagrangian"])
 
 
 def compiled_lengths(model, sm=None):
-    """The three functions of :class:`LiftedLengths` as compiled C (compiled on first use per
+    """The functions of :class:`LiftedLengths` as compiled C (compiled on first use per
     model and installed version, then loaded from the cache), checked against the SX
     reference's lengths and moment arms at a random pose when loaded."""
     from lumbarfdk.fdk.fast_cache import cached_library
@@ -104,7 +104,7 @@ def compiled_lengths(model, sm=None):
 
 
 def serialized_lengths(model, sm=None):
-    """The three functions of :class:`LiftedLengths` for CasADi's virtual machine, built once per
+    """The functions of :class:`LiftedLengths` for CasADi's virtual machine, built once per
     model and installed version and then loaded from the cache (0.3 s against 1.9 s to build
     them), checked against the SX reference like the compiled library."""
     from lumbarfdk.fdk.fast_cache import cached_functions

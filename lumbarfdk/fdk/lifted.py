@@ -14,8 +14,8 @@ compile in reasonable time). Here the chain rule is taken at two levels:
 
 Then ``l = S k(y)``, ``J = S Gk A J_Q`` and the weighted second derivatives are sums of 6x6
 blocks and of the frames' weighted Hessians. The interface is the one
-:class:`~lumbarfdk.fdk.fast_problem.FastNLP` consumes (``first``, ``weighted``,
-``lagrangian``). The third-order term of ``lagrangian`` (the curvature of the moment arms
+:class:`~lumbarfdk.fdk.fast_problem.FastNLP` consumes (``first``; ``segments``, whose kernel
+values ``weighted`` and ``lagrangian`` take as inputs). The third-order term of ``lagrangian`` (the curvature of the moment arms
 weighted by the multipliers) is taken the same way: the kernels' third derivative along the
 segment's velocity, and the frames' third derivative along ``u`` (``frames_third``).
 """
@@ -163,10 +163,15 @@ class LiftedLengths:
         l = ca.mtimes(S_dm, kseg) + const
         Yp = ca.mtimes(A_dm, J_Q)  # dy/dz (6 nseg x 37)
         J = ca.mtimes(S_dm, ca.mtimes(Gk, Yp))
-        inner = ca.Function("segments", [z, t, h], [l, J, y, grad, hess, Yp, Q], ["z", "t12l1", "hip"],
-                            ["l", "J", "y", "grad", "hess", "Yp", "Q"])
-        self.segments = inner
         self.first = ca.Function("lengths_first", [z, t, h], [l, J], ["z", "t12l1", "hip"], ["l", "J"])
+        # The kernels' values once per iterate: the Jacobian and the Hessian of an iterate take
+        # them as inputs instead of evaluating the segments again (1.1 ms each).
+        self.segments = ca.Function("lengths_segments", [z, t, h], [l, J, y, grad, hess, Yp],
+                                    ["z", "t12l1", "hip"], ["l", "J", "y", "grad", "hess", "Yp"])
+        y_, grad_, hess_ = ca.MX.sym("y", y.sparsity()), ca.MX.sym("grad", grad.sparsity()), ca.MX.sym("hess", hess.sparsity())
+        Yp_ = ca.MX.sym("Yp", Yp.sparsity())
+        kernels = [y_, grad_, hess_, Yp_]
+        kernel_names = ["y", "grad", "hess", "Yp"]
 
         def weighted_hessian(weight, grad, hess, Yp):
             """d2(weight . L)/dz2 for muscle weights (210)."""
@@ -176,9 +181,9 @@ class LiftedLengths:
             return ca.mtimes(Yp.T, ca.mtimes(K, Yp)) + self.frames_hessian(z, t, h, omega)
 
         f = ca.MX.sym("force", model.n_muscles)
-        l_, J_, y_, grad_, hess_, Yp_, _ = inner(z, t, h)
-        self.weighted = ca.Function("lengths_weighted_hessian", [z, t, h, f], [weighted_hessian(f, grad_, hess_, Yp_)],
-                                    ["z", "t12l1", "hip", "force"], ["H_F"])
+        self.weighted = ca.Function("lengths_weighted_hessian", [z, t, h, *kernels, f],
+                                    [weighted_hessian(f, grad_, hess_, Yp_)],
+                                    ["z", "t12l1", "hip", *kernel_names, "force"], ["H_F"])
         u, w1, w2 = ca.MX.sym("u", nz), ca.MX.sym("w1", model.n_muscles), ca.MX.sym("w2", model.n_muscles)
         # G = dD/dz, D = J u = S Gk (A J_Q u): the Hessians of the kernels along ydot, and the
         # derivative of ydot = A J_Q u.
@@ -213,5 +218,5 @@ class LiftedLengths:
         hessian = (ca.mtimes(Yp_.T, ca.mtimes(blocks, Yp_)) + cross + cross.T + self.frames_hessian(z, t, h, omega13)
                    + self.frames_third(z, t, h, u, omega2))
         G = ca.mtimes(S_dm, ca.mtimes(R, Yp_) + ca.mtimes(Gk_, Ydot))
-        self.lagrangian = ca.Function("lengths_lagrangian", [z, t, h, u, w1, w2], [G, hessian],
-                                      ["z", "t12l1", "hip", "u", "w1", "w2"], ["G", "H"])
+        self.lagrangian = ca.Function("lengths_lagrangian", [z, t, h, *kernels, u, w1, w2], [G, hessian],
+                                      ["z", "t12l1", "hip", *kernel_names, "u", "w1", "w2"], ["G", "H"])

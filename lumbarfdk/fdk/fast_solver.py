@@ -10,7 +10,7 @@ takes Newton steps instead of L-BFGS ones.
 
 Measured side by side (``benchmarks/bench_speed.py``, docs/performance.md): the same solutions
 as the reference (``tests/test_fast_path.py``) in 2 instead of 5 IPOPT iterations per warm
-point; a warm sweep's median 43 ms against 78 ms, a new ``solve`` process 2.6 s against 5.9 s.
+point; a warm sweep's median 43 ms against 94 ms, a new ``solve`` process 3.1 s against 7.1 s.
 The length functions are built once per model and installed version and loaded from the cache
 (:func:`serialized_lengths`), or compiled with ``compiled=True`` (:func:`compiled_lengths`).
 """

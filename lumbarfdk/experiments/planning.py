@@ -235,8 +235,9 @@ def _input_columns(spec: dict, extra_terms: Iterable[tuple[str, int, int, str]])
 def plan(experiment: Experiment, base_dir: Path | None = None, compiled: bool = False,
          reference: bool = False) -> Plan:
     """Resolve every case and sweep into rows and nodes; every bad input raises ConfigError here,
-    before anything is written. ``compiled``: the ``coupled`` points evaluate the equilibrium
-    Jacobian as compiled C (:mod:`lumbarfdk.fdk.compiled`; the same solutions to ~1e-12, other
+    before anything is written. ``compiled``: the ``coupled`` points evaluate their path's
+    derivatives as compiled C (the fast path's length functions, or with ``reference`` the
+    reference's equilibrium Jacobian, :mod:`lumbarfdk.fdk.compiled`; the same solutions, other
     point ids); ``reference``: the ``coupled`` points on the reference path (other point ids)."""
     pl = Plan(experiment, base_dir, compiled=bool(compiled), reference=bool(reference))
     cases = experiment.cases or [Case(label="base")]

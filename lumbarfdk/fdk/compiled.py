@@ -1,5 +1,6 @@
-"""The equilibrium Jacobian as compiled C, for the solve path (opt-in: ``compiled=True``,
-``lumbarfdk solve --compiled``).
+"""The reference path's equilibrium Jacobian as compiled C (opt-in: ``compiled=True,
+reference=True``, ``lumbarfdk solve --compiled --reference``; the fast path's own library is
+:func:`lumbarfdk.fdk.fast_solver.compiled_lengths`).
 
 Each IPOPT iteration of a coupled solve is dominated by the constraint Jacobian, whose costly
 block is ``d_xak = dE/d[x; a; k]`` of :meth:`Equilibrium.jacobian` (2.0-2.8 M SX instructions

@@ -37,6 +37,20 @@ def fast_path(method: str, structured: bool | None = None, reference: bool = Fal
     return bool(structured) and method == "coupled"
 
 
+def coupled_solver(equilibrium, compiled: bool = False, reference: bool = False, ipopt_options: dict | None = None):
+    """A new ``coupled`` solver of an equilibrium on the chosen path (the one place the path picks
+    the class): the fast path's :class:`~lumbarfdk.fdk.fast_solver.StructuredSolver`, or with
+    ``reference=True`` the reference :class:`~lumbarfdk.fdk.coupled.CoupledSolver`; ``compiled``:
+    the path's derivatives as compiled C."""
+    if reference:
+        from lumbarfdk.fdk.coupled import CoupledSolver
+
+        return CoupledSolver(equilibrium, ipopt_options, compiled=compiled)
+    from lumbarfdk.fdk.fast_solver import StructuredSolver
+
+    return StructuredSolver(equilibrium, ipopt_options, compiled_kernels=compiled)
+
+
 def solver(model, method: str, compiled: bool = False, joints=None, structured: bool | None = None,
            reference: bool = False):
     """The solver of a method for a model (one per process; ``compiled=True``: the ``coupled``
@@ -60,18 +74,13 @@ def solver(model, method: str, compiled: bool = False, joints=None, structured: 
     structured = fast_path(method, structured, reference)
     key = (method, id(model)) + (("compiled",) if compiled else ()) + ((joints.fingerprint,) if joints is not None else ()) \
         + (("structured",) if structured else ())
-    if key not in _SOLVERS and structured:
-        from lumbarfdk.fdk.fast_solver import StructuredSolver
-
-        _SOLVERS[key] = (model, StructuredSolver(get_equilibrium(model, joints), compiled_kernels=compiled))
     if key not in _SOLVERS:
-        from lumbarfdk.fdk.coupled import CoupledSolver
         from lumbarfdk.fdk.fixed_point import FixedPointSolver
         from lumbarfdk.fdk.paper import PaperSolver
 
-        cls = {"paper": PaperSolver, "coupled": CoupledSolver, "fixed-point": FixedPointSolver}[method]
         eq = get_equilibrium(model, joints)
-        _SOLVERS[key] = (model, CoupledSolver(eq, compiled=True) if compiled else cls(eq))
+        _SOLVERS[key] = (model, coupled_solver(eq, compiled, reference=not structured) if method == "coupled"
+                         else {"paper": PaperSolver, "fixed-point": FixedPointSolver}[method](eq))
     return _SOLVERS[key][1]
 
 

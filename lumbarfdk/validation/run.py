@@ -43,24 +43,21 @@ def task_solver(model, method: str, ipopt_options: dict | None = FAIL_FAST_IPOPT
     :class:`~lumbarfdk.fdk.fast_solver.StructuredSolver`, or with ``reference=True`` the
     reference :class:`~lumbarfdk.fdk.coupled.CoupledSolver`; other methods:
     ``lumbarfdk.fdk.solve`` as it is."""
+    from lumbarfdk.fdk import coupled_solver as new_coupled_solver
     from lumbarfdk.fdk import get_equilibrium, solve
     from lumbarfdk.model.iap import resolve
 
     if method != "coupled" or not ipopt_options:
         return lambda posture, stiffness, rule: solve(model, posture, stiffness, method=method, rule=rule,
                                                       compiled=compiled, reference=reference)
-    from lumbarfdk.fdk.coupled import CoupledSolver
-    from lumbarfdk.fdk.fast_solver import StructuredSolver
     from lumbarfdk.fdk.formulation import Formulation
 
     def coupled_solver(joints):  # one per joint model (linear bushings, or a set of nonlinear joints)
         key = (id(model), tuple(sorted(ipopt_options.items())), bool(compiled), bool(reference),
                None if joints is None else joints.fingerprint)
         if key not in _TASK_SOLVERS:  # built NLPs are reused by later validations in this process
-            eq = get_equilibrium(model, joints)
-            _TASK_SOLVERS[key] = (model, CoupledSolver(eq, ipopt_options=dict(ipopt_options), compiled=compiled)
-                                  if reference else
-                                  StructuredSolver(eq, ipopt_options=dict(ipopt_options), compiled_kernels=compiled))
+            _TASK_SOLVERS[key] = (model, new_coupled_solver(get_equilibrium(model, joints), compiled, reference,
+                                                            dict(ipopt_options)))
         return _TASK_SOLVERS[key][1]
 
     coupled_solver(None)  # the linear bushings' solver now; one per nonlinear joint model on first use

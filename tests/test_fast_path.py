@@ -184,6 +184,34 @@ def test_the_fast_path_is_the_default_and_the_reference_one_flag_away(model):
     assert type(solver(model, "paper")).__name__ == "PaperSolver"  # other methods have one path
 
 
+def test_run_and_validate_solve_on_the_fast_path_unless_reference(model, tmp_path):
+    """`run`/`reproduce` points and `validate`'s tasks take the default path; `--reference`
+    puts `reference` in a point's spec (another id) and solves it on the reference path, with the
+    same L4-L5 compression within the solver's tolerance."""
+    import json
+
+    from lumbarfdk.experiments import runner
+    from lumbarfdk.fdk.coupled import CoupledSolver
+    from lumbarfdk.fdk.fast_solver import StructuredSolver
+    from lumbarfdk.validation import run
+
+    config = {"name": "p", "method": "coupled", "posture": "flexion_22", "stiffness": "coupled"}
+    points = {}
+    for reference in (False, True):
+        res = runner.run(config, tmp_path / str(reference), executor="serial", progress=False, figure=False,
+                         reference=reference)
+        (row,) = runner.read_csv(res.csv)
+        points[reference] = json.loads((res.out / "points" / f"{row['point_id']}.json").read_text())
+    fast, ref = points[False], points[True]
+    assert "reference" not in fast["spec"] and ref["spec"]["reference"] is True
+    assert "structured" in fast["solution"]["formulation"] and "structured" not in ref["solution"]["formulation"]
+    assert fast["solution"]["compression_N"]["L4-L5"] == pytest.approx(ref["solution"]["compression_N"]["L4-L5"], rel=1e-6)
+    run.task_solver(model, "coupled")
+    run.task_solver(model, "coupled", reference=True)
+    kinds = {key[3]: type(s) for key, (m, s) in run._TASK_SOLVERS.items() if m is model and not key[2]}
+    assert kinds[False] is StructuredSolver and kinds[True] is CoupledSolver
+
+
 def test_cli_reference_flag(capsys):
     from lumbarfdk.cli import build_parser, main
 
